@@ -62,6 +62,10 @@ pub struct GridSolution {
     pub attempts: Vec<String>,
     /// Kernel, assembly and iteration time.
     pub timings: Timings,
+    /// The rim correction `sqrt(A / A_h)` of a flat punch ([`crate::rim`]),
+    /// already applied to `force` (to `delta` under force control); `None`
+    /// when it does not apply.
+    pub rim_factor: Option<f64>,
 }
 
 /// Start values carried from a coarser grid.
@@ -333,6 +337,15 @@ pub fn solve_grid(
         }
     };
     inner.verify(delta, gamma, &e.q)?;
+    let rim_factor = inner
+        .mask
+        .as_deref()
+        .and_then(|m| crate::rim::factor(scene, grid, m, &e.q));
+    let (force, delta) = match (rim_factor, scene.load) {
+        (Some(f), Load::Displacement { .. }) => (e.force * f, delta),
+        (Some(f), Load::Force { .. }) => (e.force, delta / f),
+        (None, _) => (e.force, delta),
+    };
     let mut attempts: Vec<String> = e
         .choice
         .attempts
@@ -352,7 +365,7 @@ pub fn solve_grid(
         } else {
             0.0
         },
-        force: e.force,
+        force,
         q: e.q,
         delta,
         gamma,
@@ -366,5 +379,6 @@ pub fn solve_grid(
             iteration: inner.seconds,
             total: 0.0,
         },
+        rim_factor,
     })
 }

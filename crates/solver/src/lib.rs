@@ -40,6 +40,7 @@ pub mod method;
 pub mod operator;
 pub mod punch;
 pub mod refine;
+pub mod rim;
 pub mod scene;
 pub mod solution;
 pub mod table1;
@@ -143,22 +144,22 @@ pub fn solve(scene: &Scene, opts: &SolveOptions) -> Result<Solution> {
     if let Some(h) = opts.h {
         grid::Grid::new(scene.eps, h)?;
     }
-    // A flat punch's rim is stair-cased by the nodes: P converges at first
-    // order and not monotonically (measured: -7.1e-3, -7.7e-3, -2.5e-3 at
-    // h = 1/32, 1/64, 1/128), so no estimate from a few grids holds. Refuse a
-    // tolerance and give no estimate rather than promise one that does not hold.
-    let flat = scene.punch.as_ref().is_some_and(|p| p.is_flat());
-    if flat && opts.h.is_none() {
-        return Err(SolverError::InvalidInput {
-            name: "tol",
-            value: opts.tol,
-            range: "not available for flat punches (their error estimate is unreliable): pass h"
-                .into(),
-        });
+    // A flat punch's P converges irregularly unless the rim correction holds
+    // (crate::rim): refuse a tolerance there rather than promise one.
+    if let (Some(p), None) = (&scene.punch, opts.h) {
+        if p.is_flat() {
+            if let Err(why) = rim::applies(scene) {
+                return Err(SolverError::InvalidInput {
+                    name: "tol",
+                    value: opts.tol,
+                    range: format!(
+                        "not available for this flat punch ({why}; its error estimate would be \
+                         unreliable): pass h"
+                    ),
+                });
+            }
+        }
     }
-    let mut sol = domain::solve(scene, opts)?;
-    if flat {
-        sol.error_estimate = f64::NAN;
-    }
+    let sol = domain::solve(scene, opts)?;
     Ok(sol)
 }

@@ -393,6 +393,22 @@ impl Profile {
         )
     }
 
+    /// Area of a flat punch's base (`pi radius^2`, `4 half_x half_y`), `None` for other shapes.
+    ///
+    /// ```
+    /// use wedgecontact_solver::punch::Profile;
+    /// let r = Profile::FlatRectangle { half_x: 0.1, half_y: 0.3, x0: 0.0, y0: 0.0 };
+    /// assert!((r.flat_area().unwrap() - 0.12).abs() < 1e-15);
+    /// assert!(Profile::paraboloid(0.3, 0.05).flat_area().is_none());
+    /// ```
+    pub fn flat_area(&self) -> Option<f64> {
+        match *self {
+            Profile::FlatCircle { radius, .. } => Some(std::f64::consts::PI * radius * radius),
+            Profile::FlatRectangle { half_x, half_y, .. } => Some(4.0 * half_x * half_y),
+            _ => None,
+        }
+    }
+
     /// The same shape with every length multiplied by `s` (heights too, so
     /// `f(x, y) -> s f(x / s, y / s)`: the cone's slope is unchanged, the
     /// paraboloid's curvatures divide by `s`). `s = 1 / b` makes an SI

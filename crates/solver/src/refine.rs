@@ -23,6 +23,9 @@
 //!   extremum of the sequence): `max(|d_{k-1}|, |d_k|)`, the larger of the two
 //!   differences unscaled (the error of `P_k` is at most the swing around it).
 //! * One difference (two grids): `|d_k|`, which bounds the tail for any order `>= 1`.
+//! * A flat punch ([`Kind::Flat`]): the values are the rim-corrected forces of
+//!   [`crate::rim`], first order (theory 1); when a grid's correction does not
+//!   apply there is no estimate (NaN), and a tolerance cannot be promised.
 //!
 //! The refinement stops at the first grid with at least [`MIN_GRIDS`] grids
 //! solved and the estimate below `tol`. The returned `P` is the finest grid's
@@ -56,21 +59,27 @@ pub enum Kind {
     Bare,
     /// `A > 0`: smooth pressure, `P` converges like `h^2`.
     Coated,
+    /// A flat punch: square-root rim on the base's edge; the rim-corrected
+    /// `P` ([`crate::rim`]) converges like `h`.
+    Flat,
 }
 
 impl Kind {
     /// The kind of `scene`.
     pub fn of(scene: &Scene) -> Kind {
-        if scene.compliance > 0.0 {
+        if scene.punch.as_ref().is_some_and(|p| p.is_flat()) {
+            Kind::Flat
+        } else if scene.compliance > 0.0 {
             Kind::Coated
         } else {
             Kind::Bare
         }
     }
 
-    /// The order theory allows: 1.5 (bare), 2 (coated).
+    /// The order theory allows: 1.5 (bare), 2 (coated), 1 (flat).
     pub fn theory_order(self) -> f64 {
         match self {
+            Kind::Flat => 1.0,
             Kind::Bare => 1.5,
             Kind::Coated => 2.0,
         }
@@ -222,17 +231,36 @@ struct History {
     timings: Timings,
     attempts: Vec<String>,
     levels: Vec<(f64, f64)>,
+    /// A flat punch's grid without the rim correction was solved: its `P(h)`
+    /// is irregular, so no estimate holds.
+    uncorrected: bool,
 }
 
 impl History {
-    fn solution(&self, scene: &Scene, opts: &SolveOptions, sol: GridSolution) -> Solution {
+    fn estimate(&self, kind: Kind) -> Estimate {
         let values: Vec<f64> = self.levels.iter().map(|l| l.1).collect();
-        let est = estimate(&values, Kind::of(scene));
+        let est = estimate(&values, kind);
+        if self.uncorrected {
+            Estimate {
+                error: f64::NAN,
+                ..est
+            }
+        } else {
+            est
+        }
+    }
+
+    fn solution(&self, scene: &Scene, opts: &SolveOptions, sol: GridSolution) -> Solution {
+        let est = self.estimate(Kind::of(scene));
         let mut timings = self.timings;
         timings.total = self.start.elapsed().as_secs_f64();
         Solution {
             force: sol.force,
-            force_value: ForceValue::FinestGrid,
+            force_value: if sol.rim_factor.is_some() {
+                ForceValue::RimCorrected
+            } else {
+                ForceValue::FinestGrid
+            },
             center: scene.mid() + sol.offset,
             delta: sol.delta,
             gamma: sol.gamma,
@@ -302,6 +330,7 @@ pub fn run(
         timings: Timings::default(),
         attempts: Vec::new(),
         levels: Vec::new(),
+        uncorrected: false,
     };
     let fixed = opts
         .h
@@ -330,14 +359,24 @@ pub fn run(
             Load::Force { .. } => sol.delta,
         };
         hist.levels.push((grid.h, value));
-        let values: Vec<f64> = hist.levels.iter().map(|l| l.1).collect();
-        let est = estimate(&values, kind);
-        let grids = values.len();
+        hist.uncorrected |= kind == Kind::Flat && sol.rim_factor.is_none();
+        let est = hist.estimate(kind);
+        let grids = hist.levels.len();
         match &fixed {
             Some(hs) if grids == hs.len() => return Ok(hist.solution(scene, opts, sol)),
             Some(hs) => h = hs[grids],
             None if grids >= MIN_GRIDS && est.error < opts.tol => {
                 return Ok(hist.solution(scene, opts, sol))
+            }
+            None if hist.uncorrected => {
+                return Err(SolverError::Unreachable {
+                    tol: opts.tol,
+                    reason: format!(
+                        "the flat punch's base is not all in contact at h = {h}, so its rim \
+                         correction, and with it the error estimate, does not hold"
+                    ),
+                    best: Box::new(hist.solution(scene, opts, sol)),
+                });
             }
             None => {
                 if let Some(reason) = unreachable(scene, grid_for, h, &est, grids, opts.tol) {

@@ -12,6 +12,9 @@ pub enum ForceValue {
     /// The finest grid's `P = Int q dS`, consistent with its pressure (never
     /// extrapolated: the bare `P(h)` is too irregular to extrapolate safely).
     FinestGrid,
+    /// A flat punch's finest-grid `P` times the rim correction `sqrt(A / A_h)`
+    /// ([`crate::rim`]): `Int q dS` of the returned pressure divided by that factor.
+    RimCorrected,
 }
 
 /// Wall-clock seconds spent in each phase (summed over grids and outer loops).
@@ -32,7 +35,7 @@ pub struct Timings {
 pub struct Solution {
     /// `P = Int q dS` (see [`Solution::force_value`]).
     pub force: f64,
-    /// Which value `force` is: always the finest grid's.
+    /// Which value `force` is: the finest grid's, rim-corrected for a flat punch.
     pub force_value: ForceValue,
     /// `H / b = lam + Int x q dS / P` (for `lam = inf`: the offset `Int x q / P`;
     /// with no contact: `lam`, or 0).

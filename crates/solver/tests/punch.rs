@@ -7,7 +7,9 @@
 
 use std::f64::consts::PI;
 use std::time::Instant;
-use wedgecontact_solver::{solve, Face, Load, Method, Profile, Scene, Solution, SolveOptions};
+use wedgecontact_solver::{
+    solve, Face, ForceValue, Load, Method, Profile, Scene, Solution, SolveOptions,
+};
 
 fn half_space(punch: Profile, delta: f64, compliance: f64) -> Scene {
     let mut s = Scene::table1(Face::Sliding, compliance);
@@ -49,11 +51,22 @@ fn flat_circle_is_boussinesq() {
         let (sol, secs) = timed(&half_space(punch.clone(), delta, 0.0), &at(h));
         let err = sol.force / exact - 1.0;
         println!(
-            "flat circle, h = 1/{}: P error {err:+.2e}, {secs:.2} s",
-            1.0 / h
+            "flat circle, h = 1/{}: P error {err:+.2e} (estimate {:.2e}), {secs:.2} s",
+            1.0 / h,
+            sol.error_estimate
         );
-        // the stair-cased rim: first order and not monotone (measured -7.1e-3, -7.7e-3)
-        assert!(err.abs() < 1e-2, "h = {h}: P error {err:e}");
+        // rim-corrected: measured -1.30e-2, -5.49e-3 (stair-cased: -7.1e-3, -7.7e-3)
+        assert_eq!(sol.force_value, ForceValue::RimCorrected);
+        assert!(
+            err < 0.0 && err.abs() < 0.5 * h / a,
+            "h = {h}: P error {err:e}"
+        );
+        assert!(sol.error_estimate >= err.abs() / 2.0, "h = {h}: {sol:?}");
+        // the raw Int q dS is the corrected force over sqrt(A / A_h)
+        let on_base = nodes(&sol).filter(|&(_, x, y)| x.hypot(y) <= a).count();
+        let raw: f64 = sol.pressure.iter().sum::<f64>() * h * h;
+        let f = (PI * a * a / (on_base as f64 * h * h)).sqrt();
+        assert!((sol.force / (raw * f) - 1.0).abs() < 1e-12);
         // q = P / (2 pi a sqrt(a^2 - rho^2)) away from the rim; nothing off the base
         let mut worst: f64 = 0.0;
         for (p, x, y) in nodes(&sol) {
@@ -67,21 +80,127 @@ fn flat_circle_is_boussinesq() {
         }
         println!("  q / q_Boussinesq - 1 up to {worst:.2e} for rho <= 0.6 a");
         assert!(worst < 3e-2, "h = {h}: pressure shape off by {worst:e}");
-        // no error estimate is promised for a stair-cased rim ...
-        assert!(sol.error_estimate.is_nan());
     }
-    // ... and no tolerance either
-    let by_tol = solve(
-        &half_space(punch, delta, 0.0),
+}
+
+#[test]
+fn flat_circle_by_tolerance_is_honest() {
+    let (a, delta) = (0.3, 0.05);
+    let exact = 2.0 * a * delta / PI;
+    let scene = half_space(
+        Profile::FlatCircle {
+            radius: a,
+            x0: 0.0,
+            y0: 0.0,
+        },
+        delta,
+        0.0,
+    );
+    // measured: tol 1e-2 stops at h = 1/64 (actual 5.5e-3, estimate 7.7e-3),
+    // 3e-3 at 1/256 (actual 1.5e-3, estimate 2.0e-3)
+    for tol in [1e-2, 3e-3] {
+        let (sol, secs) = timed(
+            &scene,
+            &SolveOptions {
+                tol,
+                ..Default::default()
+            },
+        );
+        let actual = (sol.force / exact - 1.0).abs();
+        println!(
+            "flat circle, tol {tol:e}: h = 1/{}, actual {actual:.2e}, estimate {:.2e} ({:?}), {secs:.2} s",
+            1.0 / sol.h,
+            sol.error_estimate,
+            sol.estimate_rule
+        );
+        assert!(actual <= tol, "tol {tol}: actual {actual:e}");
+        assert!(sol.error_estimate < tol && sol.error_estimate >= actual / 2.0);
+    }
+}
+
+#[test]
+fn flat_rectangle_converges_at_first_order() {
+    // no closed form: self-convergence. Rim-corrected P on h = 1/64, 1/128, 1/256
+    // (edges between the nodes) falls like h, so the 1/128 solve's estimate
+    // brackets its distance to the order-1 extrapolation of the finer pair.
+    let scene = half_space(
+        Profile::FlatRectangle {
+            half_x: 0.2,
+            half_y: 0.3,
+            x0: 0.0,
+            y0: 0.0,
+        },
+        0.05,
+        0.0,
+    );
+    let (fine, secs) = timed(&scene, &at(1.0 / 256.0));
+    let p: Vec<f64> = fine.levels.iter().map(|l| l.1).collect();
+    let (d1, d2) = (p[1] - p[0], p[2] - p[1]);
+    println!(
+        "flat rectangle: differences {:.2e}, {:.2e} (ratio {:.2}), {secs:.2} s",
+        d1 / p[2],
+        d2 / p[2],
+        d1 / d2
+    );
+    assert!(d1 > 0.0 && d2 > 0.0 && (1.6..2.4).contains(&(d1 / d2))); // measured 1.93
+    let limit = p[2] + d2;
+    let (mid, _) = timed(&scene, &at(1.0 / 128.0));
+    assert!((mid.force / p[1] - 1.0).abs() < 1e-10); // the same grid, warm-started alike
+    let actual = (mid.force / limit - 1.0).abs();
+    println!(
+        "  h = 1/128: actual {actual:.2e}, estimate {:.2e}",
+        mid.error_estimate
+    );
+    assert!(mid.error_estimate >= actual / 2.0);
+    // by tolerance
+    let sol = solve(
+        &scene,
         &SolveOptions {
-            tol: 1e-3,
+            tol: 1e-2,
             ..Default::default()
         },
+    )
+    .unwrap();
+    let actual = (sol.force / limit - 1.0).abs();
+    assert!(
+        actual <= 1e-2 && sol.error_estimate >= actual / 2.0,
+        "{sol:?}"
     );
-    match by_tol {
-        Err(wedgecontact_solver::SolverError::InvalidInput { name, .. }) => assert_eq!(name, "tol"),
+}
+
+#[test]
+fn flat_punches_refuse_a_tolerance_where_the_rim_correction_fails() {
+    let circle = Profile::FlatCircle {
+        radius: 0.2,
+        x0: 0.0,
+        y0: 0.0,
+    };
+    let by_tol = SolveOptions {
+        tol: 1e-2,
+        ..Default::default()
+    };
+    let refused = |s: &Scene| match solve(s, &by_tol) {
+        Err(wedgecontact_solver::SolverError::InvalidInput { name, range, .. }) => {
+            assert_eq!(name, "tol");
+            range
+        }
         other => panic!("{other:?}"),
-    }
+    };
+    // coated: P is not proportional to the base's size
+    let coated = half_space(circle.clone(), 0.05, 0.3);
+    assert!(refused(&coated).contains("coated"));
+    let fixed = solve(&coated, &at(1.0 / 16.0)).unwrap();
+    assert!(fixed.error_estimate.is_nan());
+    assert_eq!(fixed.force_value, ForceValue::FinestGrid);
+    // rotated: it may lift off
+    let mut tilted = half_space(circle, 0.05, 0.0);
+    tilted.load = Load::Displacement {
+        delta: 0.01,
+        gamma: 0.1,
+    };
+    assert!(refused(&tilted).contains("gamma"));
+    let lifted = solve(&tilted, &at(1.0 / 16.0)).unwrap();
+    assert!(lifted.pressure.iter().any(|&q| q == 0.0) && lifted.error_estimate.is_nan());
 }
 
 #[test]
@@ -314,12 +433,15 @@ fn problem_a_at_90_degrees_is_two_flat_punches_on_the_half_space() {
         .zip(&q)
         .map(|(&(p, _, _), &v)| (sol.pressure[p] - v).abs())
         .fold(0.0, f64::max);
+    // K_* is the midpoint rule of the image cell, the reference its exact
+    // integral; both rim-corrected by sqrt(A / A_h)
+    let force = force * (PI * radius * radius / (n as f64 * h * h)).sqrt();
+    assert_eq!(sol.force_value, ForceValue::RimCorrected);
     println!(
         "mirror, h = 1/16: P {:+.2e}, max |dq| / max q {:.2e}, {secs:.2} s",
         sol.force / force - 1.0,
         worst / qmax
     );
-    // K_* is the midpoint rule of the image cell, the reference its exact integral
     assert!((sol.force / force - 1.0).abs() < 1e-4);
     assert!(worst < 1e-3 * qmax);
 }
