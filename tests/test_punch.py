@@ -22,9 +22,26 @@ def test_flat_circle_boussinesq():
     a, delta = 0.3, 0.05
     sol = wc.solve(half_space(wc.Punch.flat_circle(a), delta), h=1 / 32)
     exact = 2 * a * delta / math.pi
-    assert abs(sol.force / exact - 1) < 1e-2  # measured -7.1e-3 (stair-cased rim)
+    assert abs(sol.force / exact - 1) < 1.5e-2  # measured -1.30e-2 (rim-corrected, first order)
     X, Y = np.meshgrid(sol.x, sol.y)
     assert np.all(sol.pressure[np.hypot(X, Y) > a] == 0.0)
+
+
+def test_flat_circle_by_tolerance_is_rim_corrected_and_honest():
+    a, delta = 0.3, 0.05
+    exact = 2 * a * delta / math.pi
+    sol = wc.solve(half_space(wc.Punch.flat_circle(a), delta), tol=1e-2)
+    actual = abs(sol.force / exact - 1)
+    assert sol.force_value == "rim_corrected"
+    assert actual <= 1e-2 and sol.error_estimate >= actual / 2  # measured 5.5e-3, 7.7e-3
+    # the raw Int q dS of the pressure is the force over sqrt(A / A_h)
+    X, Y = np.meshgrid(sol.x, sol.y)
+    area_h = np.count_nonzero(np.hypot(X, Y) <= a) * sol.h**2
+    raw = sol.pressure.sum() * sol.h**2
+    assert sol.force == pytest.approx(raw * math.sqrt(math.pi * a * a / area_h), rel=1e-12)
+    # a coated flat punch has no such correction: tol is refused, naming why
+    with pytest.raises(ValueError, match="coated"):
+        wc.solve(half_space(wc.Punch.flat_circle(a), delta, compliance=0.3), tol=1e-2)
 
 
 def test_cone_love_sneddon():
