@@ -30,7 +30,7 @@ import math
 import pathlib
 import sys
 import time
-from typing import Any, Dict, List
+from typing import Any, Dict, List, Tuple
 
 import wedgecontact as wc
 
@@ -39,7 +39,9 @@ REFS = ROOT / "docs" / "study" / "honesty_refs.json"
 OUT_JSON = ROOT / "docs" / "study" / "honesty.json"
 OUT_MD = ROOT / "docs" / "study" / "honesty.md"
 TOLS = (1e-3, 3e-4, 1e-4)
+FLAT_TOLS = (1e-2, 3e-3, 1e-3)
 PI = math.pi
+INF = math.inf
 
 # name -> Scene keyword arguments (Table 1 defaults otherwise).
 SCENES: Dict[str, Dict[str, Any]] = {
@@ -63,11 +65,38 @@ SCENES: Dict[str, Dict[str, Any]] = {
     "A bare 60deg lam 0.55": dict(
         face="sliding", compliance=0.0, alpha=PI / 3, lam=0.55, delta=0.03
     ),
+    # punch shapes (``punch`` in Punch.from_dict form); flat ones are rim-corrected
+    # and first order, so they get the looser FLAT_TOLS
+    "half-space flat circle 0.3": dict(
+        lam=INF, compliance=0.0, delta=0.05, punch={"flat_circle": {"radius": 0.3}}
+    ),
+    "half-space cone 0.2": dict(lam=INF, compliance=0.0, delta=0.1, punch={"cone": {"slope": 0.2}}),
+    "B bare flat circle 0.2 at x0 -0.2": dict(
+        face="clamped", compliance=0.0, punch={"flat_circle": {"radius": 0.2, "x0": -0.2}}
+    ),
+}
+
+# Closed-form references on the half-space (E* = 1/pi): Boussinesq, Love / Sneddon.
+EXACT: Dict[str, Any] = {
+    "half-space flat circle 0.3": ("Boussinesq 2 a delta / pi", 2 * 0.3 * 0.05 / PI),
+    "half-space cone 0.2": ("Love 2 delta^2 / (pi^2 k)", 2 * 0.1**2 / (PI**2 * 0.2)),
 }
 
 
+def is_flat(name: str) -> bool:
+    punch = SCENES[name].get("punch", {})
+    return any(k.startswith("flat_") for k in punch)
+
+
+def tols_of(name: str) -> Tuple[float, ...]:
+    return FLAT_TOLS if is_flat(name) else TOLS
+
+
 def scene_of(name: str) -> wc.Scene:
-    return wc.Scene(**SCENES[name])
+    kw = dict(SCENES[name])
+    if "punch" in kw:
+        kw["punch"] = wc.Punch.from_dict(kw["punch"])
+    return wc.Scene(**kw)
 
 
 def _load_refs() -> Dict[str, Any]:
@@ -77,12 +106,17 @@ def _load_refs() -> Dict[str, Any]:
 
 
 def reference(name: str, finest: int) -> Dict[str, Any]:
-    """P on h = 4/finest, 2/finest, 1/finest and the extrapolated reference with its uncertainty."""
+    """P on h = 4/finest, 2/finest, 1/finest and the extrapolated reference with its
+    uncertainty, or the closed form where there is one."""
+    if name in EXACT:
+        label, force = EXACT[name]
+        return {"scene": SCENES[name], "closed_form": label, "force": force, "uncertainty": 0.0}
     scene = scene_of(name)
     t0 = time.perf_counter()
     sol = wc.solve(scene, h=1 / finest, kernel_tol=1e-10)
     levels = [list(lv) for lv in sol.levels]
-    p = 1.5 if scene.compliance == 0 else 2.0
+    # rim-corrected flat punches converge at first order (wedgecontact_solver::rim)
+    p = 1.0 if is_flat(name) else 1.5 if scene.compliance == 0 else 2.0
     (_, p1), (_, p2) = levels[-2], levels[-1]
     correction = (p2 - p1) / (2**p - 1)
     return {
@@ -102,7 +136,7 @@ def cmd_refs(only: List[str], finest: int, tols: List[float]) -> None:
         refs[name] = reference(name, finest)
         r = refs[name]
         print(
-            f"  P = {r['force']:.10g} (+- {r['uncertainty']:.1e} rel), {r['seconds']:.0f} s",
+            f"  P = {r['force']:.10g} (+- {r['uncertainty']:.1e} rel), {r.get('seconds', 0.0):.0f} s",
             flush=True,
         )
         REFS.write_text(json.dumps(refs, indent=1, sort_keys=True) + "\n")
@@ -154,8 +188,9 @@ def markdown(rows: List[Dict[str, Any]], refs: Dict[str, Any]) -> str:
         "scene (Table 1 defaults unless stated) is solved with `wc.solve(scene, tol=tol)`;",
         "`actual` is the relative error of the returned `P` against a reference from",
         "grids down to h = 1/128 (Richardson with the theoretical order; `ref unc.` is",
-        "the size of that correction, relative). Goal: actual/tol <= 1 and",
-        "estimate/actual >= 0.5.",
+        "the size of that correction, relative), or the closed form on the half-space",
+        "(`ref unc.` 0). Flat punches (rim-corrected `P`, first order) use tol 1e-2,",
+        "3e-3, 1e-3. Goal: actual/tol <= 1 and estimate/actual >= 0.5.",
         "",
         f"Cases: {len(rows)}, solved: {len(solved)}, meeting both goals: "
         f"{sum(r['ok'] for r in rows)}. Worst actual/tol {_fmt(worst_at)}, "
@@ -184,9 +219,8 @@ def markdown(rows: List[Dict[str, Any]], refs: Dict[str, Any]) -> str:
     for name, kw in SCENES.items():
         if name in refs:
             r = refs[name]
-            lines.append(
-                f"- {name}: `{kw}`; reference P = {r['force']:.8g} from h = 1/{round(1 / r['levels'][-1][0])}"
-            )
+            src = r.get("closed_form") or f"h = 1/{round(1 / r['levels'][-1][0])}"
+            lines.append(f"- {name}: `{kw}`; reference P = {r['force']:.8g} from {src}")
     return "\n".join(lines) + "\n"
 
 
@@ -200,7 +234,7 @@ def cmd_run(only: List[str], finest: int, tols: List[float]) -> None:
     old = json.loads(OUT_JSON.read_text()) if OUT_JSON.exists() else []
     done = {(r["scene"], r["tol"]): r for r in old if r["scene"] in SCENES}
     for name in names:
-        for tol in tols or TOLS:
+        for tol in tols or tols_of(name):
             r = case(name, tol, refs[name])
             print(
                 f"{name:28s} tol {tol:.0e}: {r['outcome']:14s} h = 1/{round(1 / r['h']):<4d} "
@@ -209,7 +243,7 @@ def cmd_run(only: List[str], finest: int, tols: List[float]) -> None:
                 flush=True,
             )
             done[(name, tol)] = r
-            rows = [done[(n, t)] for n in SCENES for t in TOLS if (n, t) in done]
+            rows = [done[(n, t)] for n in SCENES for t in tols_of(n) if (n, t) in done]
             OUT_JSON.write_text(json.dumps(rows, indent=1) + "\n")
             OUT_MD.write_text(markdown(rows, refs))
 

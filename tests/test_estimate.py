@@ -40,6 +40,19 @@ def test_estimate_brackets_the_actual_error(name, tol):
     assert sol.force == sol.levels[-1][1]
 
 
+@pytest.mark.parametrize(
+    "name, tol", [("half-space flat circle 0.3", 3e-3), ("half-space cone 0.2", 3e-4)]
+)
+def test_punch_estimates_bracket_the_closed_forms(name, tol):
+    ref = REFS[name]
+    assert ref["uncertainty"] == 0.0  # Boussinesq, Love
+    kw = dict(ref["scene"], punch=wc.Punch.from_dict(ref["scene"]["punch"]))
+    sol = wc.solve(wc.Scene(**kw), tol=tol)
+    actual = abs(sol.force / ref["force"] - 1.0)
+    assert actual <= tol, (sol.levels, actual)
+    assert actual / 2 <= sol.error_estimate < tol, (sol.levels, sol.error_estimate, actual)
+
+
 def test_solution_reports_the_rule_and_the_budget():
     sol = wc.solve(wc.Scene(compliance=0.5), tol=1e-3)
     assert sol.estimate_rule in {"fitted", "clipped", "preasymptotic", "oscillating"}

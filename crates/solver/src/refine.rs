@@ -472,6 +472,35 @@ mod tests {
     }
 
     #[test]
+    fn flat_punches_use_order_one() {
+        let mut s = Scene::table1(crate::Face::Sliding, 0.0);
+        assert_eq!(Kind::of(&s), Kind::Bare);
+        s.punch = Some(crate::Profile::FlatCircle {
+            radius: 0.2,
+            x0: 0.0,
+            y0: 0.0,
+        });
+        assert_eq!((Kind::of(&s), Kind::Flat.theory_order()), (Kind::Flat, 1.0));
+        // first order: the exact tail; faster decay is clipped to 1
+        let v = seq(|h| 1.0 - h, &[16.0, 32.0, 64.0]);
+        let e = estimate(&v, Kind::Flat);
+        assert!((e.error - (1.0 - v[2]) / v[2]).abs() < 1e-12, "{e:?}");
+        assert_eq!(
+            estimate(&seq(|h| 1.0 - h * h, &[8.0, 16.0, 32.0]), Kind::Flat).order,
+            1.0
+        );
+        // rim-corrected Boussinesq P (a = 0.3, delta = 0.05) on h = 1/64, 1/128, 1/256
+        let v = [9.4969030467e-3, 9.5207644290e-3, 9.5346348943e-3];
+        let actual = 1.0 - v[2] / (0.03 / std::f64::consts::PI);
+        let e = estimate(&v, Kind::Flat);
+        assert_eq!(e.rule, EstimateRule::Fitted);
+        assert!(
+            e.error >= actual && e.error < 1.5 * actual,
+            "{e:?} vs {actual:e}"
+        );
+    }
+
+    #[test]
     fn halvings_needed_follow_the_order() {
         assert_eq!(halvings_needed(1e-3, 1e-4, 2.0), 2); // 2.5e-4, then 6.25e-5
         assert_eq!(halvings_needed(4e-4, 1e-4, 2.0), 2); // 1e-4 is not below 1e-4
