@@ -119,6 +119,31 @@ fn flat_circle_by_tolerance_is_honest() {
 }
 
 #[test]
+fn flat_circle_under_force_control_corrects_delta() {
+    // P = k delta on every grid: force control at the rim-corrected force of
+    // delta = 0.05 returns delta = 0.05 (delta_h / sqrt(A / A_h)), and an estimate
+    let scene = half_space(
+        Profile::FlatCircle {
+            radius: 0.3,
+            x0: 0.0,
+            y0: 0.0,
+        },
+        0.05,
+        0.0,
+    );
+    let disp = solve(&scene, &at(1.0 / 32.0)).unwrap();
+    let mut forced = scene.clone();
+    forced.load = Load::Force {
+        force: disp.force,
+        center: None,
+    };
+    let f = solve(&forced, &at(1.0 / 32.0)).unwrap();
+    assert_eq!(f.force_value, ForceValue::RimCorrected);
+    assert!((f.delta / 0.05 - 1.0).abs() < 1e-8, "{}", f.delta);
+    assert!(f.error_estimate.is_finite());
+}
+
+#[test]
 fn flat_rectangle_converges_at_first_order() {
     // no closed form: self-convergence. Rim-corrected P on h = 1/64, 1/128, 1/256
     // (edges between the nodes) falls like h, so the 1/128 solve's estimate
@@ -200,7 +225,11 @@ fn flat_punches_refuse_a_tolerance_where_the_rim_correction_fails() {
     };
     assert!(refused(&tilted).contains("gamma"));
     let lifted = solve(&tilted, &at(1.0 / 16.0)).unwrap();
-    assert!(lifted.pressure.iter().any(|&q| q == 0.0) && lifted.error_estimate.is_nan());
+    let lifted_off = nodes(&lifted)
+        .filter(|&(p, x, y)| x.hypot(y) <= 0.2 && lifted.pressure[p] == 0.0)
+        .count();
+    assert!(lifted_off > 0 && lifted.error_estimate.is_nan());
+    assert_eq!(lifted.force_value, ForceValue::FinestGrid);
 }
 
 #[test]
