@@ -1,0 +1,219 @@
+#!/usr/bin/env python3
+"""Cost against grid size, and 1 against 2 threads.
+
+    python3 scripts/bench_scale.py scale [--max-k 128] [--out docs/study]
+    python3 scripts/bench_scale.py threads [--repeat 3]
+
+``scale``: the bare Table 1 scenes (``A = 0``, alpha = 90 deg, delta = 0.05)
+for the sliding, clamped and free faces at fixed ``h = 1/16 ... 1/max-k``
+(``solve(scene, h=h)``: one grid, its automatic rectangle). Each point runs in
+a fresh child process, which reports its wall time, the solver's timings
+(kernel, assembly, iteration), the iterations and its peak RSS
+(``ru_maxrss``); the RSS of a child that only imports wedgecontact is
+subtracted. Exponents ``p`` of ``time ~ N^p`` and ``RSS ~ N^p`` are fitted on
+the last three grids. Writes ``OUT/scale.md`` and ``OUT/scale.png``.
+
+``threads``: ``wedgecontact.table1()`` (tol 1e-4) in child processes with
+``RAYON_NUM_THREADS=1`` and ``=2``, alternating, ``--repeat`` runs each;
+prints the median wall times, their ratio, and whether every number of the
+two runs (``q``, ``P``, ``h`` of each row, and the bytes of the pressure of
+the coated sliding scene at ``h = 1/32``) is bit-identical.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import statistics
+import subprocess
+import sys
+from typing import Any, Dict, List, Optional
+
+import numpy as np
+
+FACES = ("sliding", "clamped", "free")
+
+CHILD_SOLVE = """
+import json, math, resource, sys, time
+import wedgecontact as wc
+face, h = sys.argv[1], float(sys.argv[2])
+scene = wc.Scene(face=face, compliance=0.0)
+t0 = time.perf_counter()
+sol = wc.solve(scene, h=h)
+wall = time.perf_counter() - t0
+print(json.dumps({"wall": wall, "nodes": int(sol.x.size * sol.y.size),
+    "grid": [int(sol.x.size), int(sol.y.size)], "timings": dict(sol.timings),
+    "iterations": int(sol.iterations), "levels": len(sol.levels), "force": sol.force,
+    "rss_kib": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss}))
+"""
+
+CHILD_BASE = """
+import json, resource
+import wedgecontact as wc
+print(json.dumps({"rss_kib": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss}))
+"""
+
+CHILD_TABLE1 = """
+import hashlib, json, time
+import wedgecontact as wc
+t0 = time.perf_counter()
+rows = wc.table1()
+wall = time.perf_counter() - t0
+sol = wc.solve(wc.Scene(), h=1 / 32)
+digest = hashlib.sha256(sol.pressure.tobytes()).hexdigest()
+nums = [[r["problem"], r["compliance"], r["h"], r["force"], r["q"]] for r in rows]
+print(json.dumps({"wall": wall, "rows": repr(nums), "pressure_sha256": digest}))
+"""
+
+
+def child(code: str, args: List[str], env: Optional[Dict[str, str]] = None) -> Dict[str, Any]:
+    out = subprocess.run(
+        [sys.executable, "-c", code, *args],
+        capture_output=True,
+        text=True,
+        check=True,
+        env=dict(os.environ, **(env or {})),
+    )
+    return json.loads(out.stdout.strip().splitlines()[-1])
+
+
+def fit(n: List[float], t: List[float]) -> float:
+    return float(np.polyfit(np.log(n), np.log(t), 1)[0])
+
+
+def scale(max_k: int, out: str) -> None:
+    ks = [k for k in (16, 32, 64, 128, 256) if k <= max_k]
+    base = child(CHILD_BASE, [])["rss_kib"] / 1024.0
+    series: Dict[str, List[Dict[str, Any]]] = {}
+    for face in FACES:
+        rows = []
+        for k in ks:
+            r = child(CHILD_SOLVE, [face, repr(1.0 / k)])
+            r["h"] = 1.0 / k
+            r["rss_mib"] = r["rss_kib"] / 1024.0 - base
+            rows.append(r)
+            print(
+                f"{face:8} h=1/{k:<4} N={r['nodes']:7d} wall {r['wall']:8.3f} s "
+                f"(kernel {r['timings']['kernel']:.3f}, assembly {r['timings']['assembly']:.3f}, "
+                f"iteration {r['timings']['iteration']:.3f}; {r['iterations']} it) "
+                f"RSS {r['rss_mib']:.0f} MiB",
+                file=sys.stderr,
+            )
+        series[face] = rows
+    lines = [
+        "# Cost against grid size (bare Table 1 scenes)",
+        "",
+        "Written by `python3 scripts/bench_scale.py scale "
+        f"--max-k {max_k}`: `solve(Scene(face=..., compliance=0), h=h)`, one grid, "
+        "automatic rectangle, each point a fresh process; peak RSS minus that of a "
+        f"process that only imports wedgecontact ({base:.0f} MiB). Times are wall "
+        "seconds on the shared 2-core machine (noisy: compare exponents, not digits).",
+        "",
+        "| face | h | nodes N | wall [s] | kernel [s] | assembly [s] | iteration [s] "
+        "| iterations | s per iteration | peak RSS [MiB] |",
+        "|---|---|---|---|---|---|---|---|---|---|",
+    ]
+    for face, rows in series.items():
+        for r in rows:
+            t = r["timings"]
+            per = t["iteration"] / max(r["iterations"], 1)
+            lines.append(
+                f"| {face} | 1/{round(1 / r['h'])} | {r['nodes']} | {r['wall']:.3g} "
+                f"| {t['kernel']:.3g} | {t['assembly']:.3g} | {t['iteration']:.3g} "
+                f"| {r['iterations']} | {per:.3g} | {r['rss_mib']:.0f} |"
+            )
+    lines += [
+        "",
+        "Fitted exponents `p` of `~ N^p` on the last three grids:",
+        "",
+        "| face | wall | kernel + assembly | iteration | per iteration | peak RSS |",
+        "|---|---|---|---|---|---|",
+    ]
+    for face, rows in series.items():
+        tail = rows[-3:]
+        n = [r["nodes"] for r in tail]
+
+        def ex(vals: List[float], n: List[int] = n) -> str:
+            return f"{fit(n, [max(v, 1e-6) for v in vals]):.2f}"
+
+        lines.append(
+            f"| {face} | {ex([r['wall'] for r in tail])} "
+            f"| {ex([r['timings']['kernel'] + r['timings']['assembly'] for r in tail])} "
+            f"| {ex([r['timings']['iteration'] for r in tail])} "
+            f"| {ex([r['timings']['iteration'] / max(r['iterations'], 1) for r in tail])} "
+            f"| {ex([r['rss_mib'] for r in tail])} |"
+        )
+    lines.append("")
+    os.makedirs(out, exist_ok=True)
+    with open(os.path.join(out, "scale.md"), "w") as f:
+        f.write("\n".join(lines))
+    print("\n".join(lines))
+    try:
+        import matplotlib
+
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError:
+        return
+    fig, ax = plt.subplots(1, 2, figsize=(11, 4.4))
+    for c, (face, rows) in enumerate(series.items()):
+        n = [r["nodes"] for r in rows]
+        ax[0].loglog(n, [r["wall"] for r in rows], "o-", color=f"C{c}", label=f"{face}: wall")
+        ax[0].loglog(
+            n,
+            [max(r["timings"]["iteration"], 1e-6) for r in rows],
+            "s--",
+            color=f"C{c}",
+            label=f"{face}: iteration",
+        )
+        ax[1].loglog(n, [max(r["rss_mib"], 0.1) for r in rows], "o-", color=f"C{c}", label=face)
+    for a, yl in zip(ax, ("seconds", "peak RSS above baseline [MiB]")):
+        a.set_xlabel("grid nodes N")
+        a.set_ylabel(yl)
+        a.grid(alpha=0.3)
+        a.legend(fontsize=7)
+    ax[0].set_title("bare Table 1 scenes, one grid each", fontsize=9)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "scale.png"), dpi=110)
+
+
+def threads(repeat: int) -> None:
+    runs: Dict[str, List[Dict[str, Any]]] = {"1": [], "2": []}
+    for _ in range(repeat):
+        for n in ("1", "2"):
+            runs[n].append(child(CHILD_TABLE1, [], {"RAYON_NUM_THREADS": n}))
+    t1 = statistics.median(r["wall"] for r in runs["1"])
+    t2 = statistics.median(r["wall"] for r in runs["2"])
+    keys = ("rows", "pressure_sha256")
+    ident = all(r[k] == runs["1"][0][k] for rr in runs.values() for r in rr for k in keys)
+    print(f"Table 1 (tol 1e-4), medians of {repeat} alternating fresh processes:")
+    print()
+    print("| threads | wall [s] (median) | all runs |")
+    print("|---|---|---|")
+    for n, t in (("1", t1), ("2", t2)):
+        walls = ", ".join(f"{r['wall']:.3g}" for r in runs[n])
+        print(f"| {n} | {t:.3g} | {walls} |")
+    print()
+    print(f"speed-up 1 -> 2 threads: {t1 / t2:.2f}x; bit-identical results: {ident}")
+    if not ident:
+        sys.exit(1)
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    sub = ap.add_subparsers(dest="cmd", required=True)
+    s = sub.add_parser("scale")
+    s.add_argument("--max-k", type=int, default=128, help="finest grid 1/h (16..256)")
+    s.add_argument("--out", default=os.path.join("docs", "study"))
+    t = sub.add_parser("threads")
+    t.add_argument("--repeat", type=int, default=3)
+    args = ap.parse_args()
+    if args.cmd == "scale":
+        scale(args.max_k, args.out)
+    else:
+        threads(args.repeat)
+
+
+if __name__ == "__main__":
+    main()
