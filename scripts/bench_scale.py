@@ -28,7 +28,7 @@ import os
 import statistics
 import subprocess
 import sys
-from typing import Any, Dict, List, Optional
+from typing import Any, Dict, List, Optional, Sequence
 
 import numpy as np
 
@@ -57,13 +57,13 @@ print(json.dumps({"rss_kib": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss}
 CHILD_TABLE1 = """
 import hashlib, json, time
 import wedgecontact as wc
-t0 = time.perf_counter()
+t0, c0 = time.perf_counter(), time.process_time()
 rows = wc.table1()
-wall = time.perf_counter() - t0
+wall, cpu = time.perf_counter() - t0, time.process_time() - c0
 sol = wc.solve(wc.Scene(), h=1 / 32)
 digest = hashlib.sha256(sol.pressure.tobytes()).hexdigest()
 nums = [[r["problem"], r["compliance"], r["h"], r["force"], r["q"]] for r in rows]
-print(json.dumps({"wall": wall, "rows": repr(nums), "pressure_sha256": digest}))
+print(json.dumps({"wall": wall, "cpu": cpu, "rows": repr(nums), "pressure_sha256": digest}))
 """
 
 
@@ -78,7 +78,7 @@ def child(code: str, args: List[str], env: Optional[Dict[str, str]] = None) -> D
     return json.loads(out.stdout.strip().splitlines()[-1])
 
 
-def fit(n: List[float], t: List[float]) -> float:
+def fit(n: Sequence[float], t: Sequence[float]) -> float:
     return float(np.polyfit(np.log(n), np.log(t), 1)[0])
 
 
@@ -185,17 +185,27 @@ def threads(repeat: int) -> None:
             runs[n].append(child(CHILD_TABLE1, [], {"RAYON_NUM_THREADS": n}))
     t1 = statistics.median(r["wall"] for r in runs["1"])
     t2 = statistics.median(r["wall"] for r in runs["2"])
+    c1 = statistics.median(r["cpu"] for r in runs["1"])
+    c2 = statistics.median(r["cpu"] for r in runs["2"])
+    load = os.getloadavg()[0]
     keys = ("rows", "pressure_sha256")
     ident = all(r[k] == runs["1"][0][k] for rr in runs.values() for r in rr for k in keys)
-    print(f"Table 1 (tol 1e-4), medians of {repeat} alternating fresh processes:")
+    print(
+        f"Table 1 (tol 1e-4), medians of {repeat} alternating fresh processes "
+        f"(load average {load:.1f} at the end; on a machine with fewer free cores "
+        "than threads the wall ratio understates the speed-up, CPU seconds show the overhead):"
+    )
     print()
-    print("| threads | wall [s] (median) | all runs |")
-    print("|---|---|---|")
-    for n, t in (("1", t1), ("2", t2)):
+    print("| threads | wall [s] (median) | CPU [s] (median) | all runs, wall |")
+    print("|---|---|---|---|")
+    for n, t, c in (("1", t1, c1), ("2", t2, c2)):
         walls = ", ".join(f"{r['wall']:.3g}" for r in runs[n])
-        print(f"| {n} | {t:.3g} | {walls} |")
+        print(f"| {n} | {t:.3g} | {c:.3g} | {walls} |")
     print()
-    print(f"speed-up 1 -> 2 threads: {t1 / t2:.2f}x; bit-identical results: {ident}")
+    print(
+        f"speed-up 1 -> 2 threads: {t1 / t2:.2f}x wall, CPU ratio {c2 / c1:.2f}; "
+        f"bit-identical results: {ident}"
+    )
     if not ident:
         sys.exit(1)
 

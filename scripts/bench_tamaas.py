@@ -62,10 +62,34 @@ def ours(h: float, force: float | None) -> wc.Solution:
     return wc.solve(scene, h=h)
 
 
-def tamaas_solve(x: np.ndarray, y: np.ndarray, h: float, force: float) -> Tuple[np.ndarray, float]:
-    """Tamaas's pressure on the nodes ``x`` (first index) by ``y``, and its approach."""
+def smooth_size(n: int) -> int:
+    """The least ``m >= n`` whose prime factors are 2, 3 and 5 (a fast FFT length)."""
+    m = n
+    while True:
+        k = m
+        for p in (2, 3, 5):
+            while k % p == 0:
+                k //= p
+        if k == 1:
+            return m
+        m += 1
+
+
+def tamaas_solve(
+    x: np.ndarray, y: np.ndarray, h: float, force: float, pad: bool = False
+) -> Tuple[np.ndarray, float]:
+    """Tamaas's pressure on the nodes ``x`` (first index) by ``y``, and its approach.
+
+    ``pad``: add nodes beyond the last ones up to 5-smooth sizes (FFTW is
+    slow on lengths with large prime factors). The added nodes lie outside
+    the contact, where the pressure is 0 either way, so the discrete problem
+    is the same; the pressure returned is that on the original nodes."""
     import tamaas as tm
 
+    n0x, n0y = x.size, y.size
+    if pad:
+        x = x[0] + h * np.arange(smooth_size(n0x))
+        y = y[0] + h * np.arange(smooth_size(n0y))
     nx, ny = x.size, y.size
     model = tm.ModelFactory.createModel(tm.model_type.basic_2d, [nx * h, ny * h], [nx, ny])
     model.E, model.nu = 1.0 / math.pi, 0.0
@@ -80,7 +104,7 @@ def tamaas_solve(x: np.ndarray, y: np.ndarray, h: float, force: float) -> Tuple[
     d = np.zeros_like(p)
     model.operators["dcfft"](p, d)
     c = p > 0
-    return p, float(np.mean((d - surf)[c]))
+    return p[:n0x, :n0y], float(np.mean((d - surf)[c]))
 
 
 def unit_cell_check() -> float:
@@ -111,10 +135,12 @@ def measure(h: float, repeat: int) -> Dict[str, Any]:
     t_tm: List[float] = []
     t_tm_h: List[float] = []
     t_coarse: List[float] = []
+    t_pad: List[float] = []
     sol_f = None
     p_tm = np.empty(0)
     app = math.nan
     p_tm_h = np.empty(0)
+    p_pad = np.empty(0)
     for _ in range(repeat):  # interleaved: each round runs all four once
         t0 = time.perf_counter()
         ours(h, None)
@@ -125,6 +151,9 @@ def measure(h: float, repeat: int) -> Dict[str, Any]:
         t0 = time.perf_counter()
         p_tm, app = tamaas_solve(x, y, h, force)
         t_tm.append(time.perf_counter() - t0)
+        t0 = time.perf_counter()
+        p_pad, _ = tamaas_solve(x, y, h, force, pad=True)
+        t_pad.append(time.perf_counter() - t0)
         t0 = time.perf_counter()
         sol_f = ours(h, hertz_force(DELTA, A0))
         t_force.append(time.perf_counter() - t0)
@@ -149,6 +178,9 @@ def measure(h: float, repeat: int) -> Dict[str, Any]:
         "ours_delta": statistics.median(t_delta),
         "ours_finest": statistics.median(a - b for a, b in zip(t_delta, t_coarse)),
         "tamaas_delta": statistics.median(t_tm),
+        "tamaas_padded": statistics.median(t_pad),
+        "padded_grid": f"{smooth_size(x.size)} x {smooth_size(y.size)}",
+        "pressure_diff_padded": float(np.max(np.abs(p_pad - p_ours))) / float(np.max(p_ours)),
         "ours_force": statistics.median(t_force),
         "tamaas_force": statistics.median(t_tm_h),
         "iterations_force": sol_f.iterations,
@@ -184,21 +216,24 @@ def main() -> None:
     print()
     print(
         "| h | grid | ours, delta given [s] | finest grid only [s] | Tamaas, our P [s] | ratio "
-        "| ratio, finest only | ours, force given [s] | Tamaas, same force [s] | ratio "
+        "| ratio, finest only | Tamaas padded: grid, time [s], ratio | ours, force given [s] | Tamaas, same force [s] | ratio "
         "| ours: grids, iterations (delta; force) | ours: kernel + assembly, iteration [s] "
-        "| max dp / max p (delta; force) | contact nodes differing | Tamaas approach - delta |"
+        "| max dp / max p (delta; force; padded) | contact nodes differing | Tamaas approach - delta |"
     )
-    print("|" + "---|" * 15)
+    print("|" + "---|" * 16)
     for r in rows:
         t = r["timings"]
         print(
             f"| 1/{round(1 / r['h'])} | {r['grid']} | {r['ours_delta']:.3g} | {r['ours_finest']:.3g} "
             f"| {r['tamaas_delta']:.3g} | {r['ours_delta'] / r['tamaas_delta']:.2f} "
-            f"| {r['ours_finest'] / r['tamaas_delta']:.2f} | {r['ours_force']:.3g} "
+            f"| {r['ours_finest'] / r['tamaas_delta']:.2f} | {r['padded_grid']}, "
+            f"{r['tamaas_padded']:.3g}, {r['ours_delta'] / r['tamaas_padded']:.2f} "
+            f"| {r['ours_force']:.3g} "
             f"| {r['tamaas_force']:.3g} | {r['ours_force'] / r['tamaas_force']:.2f} "
             f"| {r['levels']}, {r['iterations']}; {r['iterations_force']} "
             f"| {t['kernel'] + t['assembly']:.3g}, {t['iteration']:.3g} "
-            f"| {r['pressure_diff']:.1e}; {r['pressure_diff_force']:.1e} | {r['contact_flips']} "
+            f"| {r['pressure_diff']:.1e}; {r['pressure_diff_force']:.1e}; padded "
+            f"{r['pressure_diff_padded']:.1e} | {r['contact_flips']} "
             f"| {r['approach'] - r['delta']:.1e} |"
         )
     sys.stdout.flush()

@@ -10,14 +10,19 @@
 //! Criterion reports the time per batch, with `Throughput::Elements` giving
 //! values per second. Before that, a quick pass prints the median (and the
 //! 90th percentile) over the points of the per-point time, each point timed
-//! over repeated calls.
+//! over repeated calls, and where the time goes by region
+//! ([`wedgecontact_kernel::bessel::region`]) on the 576 points of
+//! `scripts/bench_bessel.py` (`nu` in [0, 60] by 24, `x` log-spaced in
+//! [0.01, 1] by 6 then linear in [2, 60] by 18): points, mean time per value
+//! and share of the total, each point's time the best of 5 rounds.
 //!
 //! `CARGO_TARGET_DIR=/tmp/targets/bessel cargo bench -p wedgecontact-kernel --bench bessel`
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
+use std::collections::BTreeMap;
 use std::hint::black_box;
 use std::time::Instant;
-use wedgecontact_kernel::bessel::{k_imag_naive, k_imag_scaled_unchecked};
+use wedgecontact_kernel::bessel::{k_imag_naive, k_imag_scaled_unchecked, region, Region};
 
 /// Deterministic uniform numbers in [0, 1) (64-bit LCG, top 53 bits).
 struct Lcg(u64);
@@ -53,6 +58,43 @@ fn domain_points() -> Vec<(f64, f64)> {
     (0..2048)
         .map(|_| (1500.0 * r.next(), (a + (b - a) * r.next()).exp()))
         .collect()
+}
+
+/// The grid of `scripts/bench_bessel.py` (its defaults `--n-nu 24 --n-x 24`).
+fn script_points() -> Vec<(f64, f64)> {
+    let mut pts = Vec::with_capacity(576);
+    for i in 0..24 {
+        let nu = 60.0 * i as f64 / 23.0;
+        for j in 0..24 {
+            let x = if j < 6 {
+                (0.01f64.ln() * (1.0 - j as f64 / 5.0)).exp()
+            } else {
+                2.0 + 58.0 * (j - 6) as f64 / 17.0
+            };
+            pts.push((nu, x));
+        }
+    }
+    pts
+}
+
+/// Per region: points, mean ns per value, share of the total time.
+fn by_region(pts: &[(f64, f64)]) -> BTreeMap<Region, (usize, f64)> {
+    let mut out = BTreeMap::new();
+    for &(nu, x) in pts {
+        let reps = 50;
+        let mut best = f64::INFINITY;
+        for _ in 0..5 {
+            let start = Instant::now();
+            for _ in 0..reps {
+                black_box(k_imag_scaled_unchecked(black_box(nu), black_box(x)));
+            }
+            best = best.min(start.elapsed().as_nanos() as f64 / reps as f64);
+        }
+        let e = out.entry(region(nu, x)).or_insert((0, 0.0));
+        e.0 += 1;
+        e.1 += best;
+    }
+    out
 }
 
 /// A function of `(nu, x)` under test.
@@ -91,6 +133,16 @@ fn bench(c: &mut Criterion) {
             eprintln!("{set:>5} {name:<24} per-point median {med:8.1} ns, p90 {p90:8.1} ns");
         }
     }
+    let grid = by_region(&script_points());
+    let total: f64 = grid.values().map(|v| v.1).sum();
+    for (r, (n, t)) in &grid {
+        eprintln!(
+            "script grid {r:>7?}: {n:3} points, mean {:7.1} ns/value, {:4.1} % of the time",
+            t / *n as f64,
+            100.0 * t / total
+        );
+    }
+    eprintln!("script grid   total: mean {:.1} ns/value", total / 576.0);
     for (set, pts, funcs) in &sets {
         let mut g = c.benchmark_group(format!("bessel_{set}"));
         g.throughput(Throughput::Elements(pts.len() as u64));

@@ -89,6 +89,53 @@ fn series_ok(nu: f64, x: f64) -> bool {
     }
 }
 
+/// The method [`k_imag_scaled_unchecked`] uses at `(nu, x)`: the rows of the
+/// table in the module docs (exposed for benchmarks and tests that measure a
+/// region on its own).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum Region {
+    /// `nu > 2e4` or `x > 1e6`: leading-order asymptotics (outside the domain).
+    Far,
+    /// Power series (`x <= 1`, or `x < nu` with mild term growth).
+    Series,
+    /// `x < nu`, `Phi >= 3`: steepest descent through one saddle.
+    Saddle,
+    /// `x < nu`, `Phi < 3`: trapezoid on the line below the merging saddles.
+    Band,
+    /// `x >= nu`, `x > 1`: trapezoid on the line through the saddle.
+    Line,
+}
+
+/// The region of `(nu, x)` for `nu >= 0`, `x > 0` (see [`Region`]).
+///
+/// ```
+/// use wedgecontact_kernel::bessel::{region, Region};
+/// assert_eq!(region(0.0, 0.5), Region::Series);
+/// assert_eq!(region(5.0, 30.0), Region::Line);
+/// assert_eq!(region(60.0, 20.0), Region::Series);
+/// assert_eq!(region(60.0, 40.0), Region::Saddle);
+/// assert_eq!(region(60.0, 55.0), Region::Band);
+/// ```
+#[inline]
+pub fn region(nu: f64, x: f64) -> Region {
+    if nu > NU_FAR || x > X_FAR {
+        return Region::Far;
+    }
+    if x <= SERIES_X || (x < nu && series_ok(nu, x)) {
+        return Region::Series;
+    }
+    if x < nu {
+        // Cheap f64 estimate of the Debye phase for the dispatch only.
+        let r = nu / x;
+        let phi = nu * (r + (r * r - 1.0).sqrt()).ln() - ((nu - x) * (nu + x)).sqrt();
+        if phi >= PHI_SADDLE {
+            return Region::Saddle;
+        }
+        return Region::Band;
+    }
+    Region::Line
+}
+
 /// `e^{pi nu / 2} K_{i nu}(x)` for `nu >= 0`, `x > 0`, without validation.
 ///
 /// This is the hot path used by the wedge kernel. Inputs must be finite with
@@ -96,24 +143,14 @@ fn series_ok(nu: f64, x: f64) -> bool {
 /// `x <= X_MAX`, and only finite beyond.
 #[inline]
 pub fn k_imag_scaled_unchecked(nu: f64, x: f64) -> f64 {
-    if nu > NU_FAR || x > X_FAR {
-        return asymptotic::ks_far(nu, x);
+    let eps_min = || (line::EPS_SCALE / nu.cbrt()).min(std::f64::consts::FRAC_PI_2);
+    match region(nu, x) {
+        Region::Far => asymptotic::ks_far(nu, x),
+        Region::Series => series::ks_series(nu, x),
+        Region::Saddle => saddle::ks_saddle(nu, x),
+        Region::Band => line::ks_line(nu, x, eps_min()),
+        Region::Line => line::ks_line(nu, x, (nu / x).acos().max(eps_min())),
     }
-    if x <= SERIES_X || (x < nu && series_ok(nu, x)) {
-        return series::ks_series(nu, x);
-    }
-    let eps_min = (line::EPS_SCALE / nu.cbrt()).min(std::f64::consts::FRAC_PI_2);
-    if x < nu {
-        // Cheap f64 estimate of the Debye phase for the dispatch only.
-        let r = nu / x;
-        let phi = nu * (r + (r * r - 1.0).sqrt()).ln() - ((nu - x) * (nu + x)).sqrt();
-        if phi >= PHI_SADDLE {
-            return saddle::ks_saddle(nu, x);
-        }
-        return line::ks_line(nu, x, eps_min);
-    }
-    let eps = (nu / x).acos().max(eps_min);
-    line::ks_line(nu, x, eps)
 }
 
 /// `K_{i nu}(x)` for `nu >= 0`, `x > 0`, without validation.
