@@ -11,7 +11,11 @@ a fresh child process, which reports its wall time, the solver's timings
 (kernel, assembly, iteration), the iterations and its peak RSS
 (``ru_maxrss``); the RSS of a child that only imports wedgecontact is
 subtracted. Exponents ``p`` of ``time ~ N^p`` and ``RSS ~ N^p`` are fitted on
-the last three grids. Writes ``OUT/scale.md`` and ``OUT/scale.png``.
+the last three grids (and the last two). A fixed-``h`` solve also solves the
+grids ``2 h`` and ``4 h`` for its error estimate: the wall time and the
+solver's timings include them (about a third more than the finest grid
+alone at ``N^1``). Writes ``OUT/scale.md``, ``OUT/scale.json`` (the rows) and
+``OUT/scale.png``.
 
 ``threads``: ``wedgecontact.table1()`` (tol 1e-4) in child processes with
 ``RAYON_NUM_THREADS=1`` and ``=2``, alternating, ``--repeat`` runs each;
@@ -125,29 +129,35 @@ def scale(max_k: int, out: str) -> None:
             )
     lines += [
         "",
-        "Fitted exponents `p` of `~ N^p` on the last three grids:",
+        "Fitted exponents `p` of `~ N^p` on the last three grids (in brackets: "
+        "between the last two):",
         "",
-        "| face | wall | kernel + assembly | iteration | per iteration | peak RSS |",
-        "|---|---|---|---|---|---|",
+        "| face | wall | kernel + assembly | iteration | per iteration | iterations | peak RSS |",
+        "|---|---|---|---|---|---|---|",
     ]
     for face, rows in series.items():
-        tail = rows[-3:]
-        n = [r["nodes"] for r in tail]
 
-        def ex(vals: List[float], n: List[int] = n) -> str:
-            return f"{fit(n, [max(v, 1e-6) for v in vals]):.2f}"
+        def ex(key: Any, rows: List[Dict[str, Any]] = rows) -> str:
+            p = [
+                fit([r["nodes"] for r in tail], [max(key(r), 1e-6) for r in tail])
+                for tail in (rows[-3:], rows[-2:])
+            ]
+            return f"{p[0]:.2f} ({p[1]:.2f})"
 
         lines.append(
-            f"| {face} | {ex([r['wall'] for r in tail])} "
-            f"| {ex([r['timings']['kernel'] + r['timings']['assembly'] for r in tail])} "
-            f"| {ex([r['timings']['iteration'] for r in tail])} "
-            f"| {ex([r['timings']['iteration'] / max(r['iterations'], 1) for r in tail])} "
-            f"| {ex([r['rss_mib'] for r in tail])} |"
+            f"| {face} | {ex(lambda r: r['wall'])} "
+            f"| {ex(lambda r: r['timings']['kernel'] + r['timings']['assembly'])} "
+            f"| {ex(lambda r: r['timings']['iteration'])} "
+            f"| {ex(lambda r: r['timings']['iteration'] / max(r['iterations'], 1))} "
+            f"| {ex(lambda r: r['iterations'])} "
+            f"| {ex(lambda r: r['rss_mib'])} |"
         )
     lines.append("")
     os.makedirs(out, exist_ok=True)
     with open(os.path.join(out, "scale.md"), "w") as f:
         f.write("\n".join(lines))
+    with open(os.path.join(out, "scale.json"), "w") as f:
+        json.dump({"baseline_rss_mib": base, "series": series}, f, indent=1)
     print("\n".join(lines))
     try:
         import matplotlib

@@ -1,13 +1,13 @@
 #!/usr/bin/env python3
 """Half-space Hertz: wedgecontact against Tamaas on the same grid and the same force.
 
-    python3 scripts/bench_tamaas.py [--h 64 128] [--repeat 5]
+    python3 scripts/bench_tamaas.py [--h 64 128] [--repeat 5] [--domain auto|fixed]
 
 Scene: ``lam = inf`` (half-space), ``A = 0`` (bare), ``a0 = b0 = 0.3``,
-``delta = 0.05``, solved by ``wedgecontact.solve(scene, h=h)`` (one fixed grid,
-its automatic rectangle). Tamaas 2.9 ``PolonskyKeerRey`` with the non-periodic
-DC-FFT operator (``registerNonPeriodic(model, "dcfft")``) is then given the
-same nodes (one cell of side ``h`` centred on each of our nodes, so the
+``delta = 0.05``, solved by ``wedgecontact.solve(scene, h=h)`` (one fixed
+grid, its automatic rectangle, or with ``--domain fixed`` the paper's 1 x 2).
+Tamaas 2.9 ``PolonskyKeerRey`` with the non-periodic DC-FFT operator
+(``registerNonPeriodic(model, "dcfft")``) is then given the same nodes (one cell of side ``h`` centred on each of our nodes, so the
 rectangle is ``nx h`` by ``ny h``), the same surface ``-a0 x^2 - b0 y^2`` at
 those nodes and the same total force. ``E = 1/pi``, ``nu = 0``: the paper's
 dimensionless units (``E* = 1/pi``, checked below by a unit cell load).
@@ -38,6 +38,7 @@ from __future__ import annotations
 
 import argparse
 import math
+import os
 import platform
 import statistics
 import sys
@@ -57,9 +58,12 @@ def hertz_force(delta: float, a0: float) -> float:
     return 4.0 / (3.0 * math.pi) * math.sqrt(1.0 / (2.0 * a0)) * delta**1.5
 
 
+DOMAIN = "auto"
+
+
 def ours(h: float, force: float | None) -> wc.Solution:
     scene = wc.Scene(lam=math.inf, compliance=0.0, a0=A0, b0=A0, delta=DELTA, force=force)
-    return wc.solve(scene, h=h)
+    return wc.solve(scene, h=h, domain=DOMAIN)
 
 
 def smooth_size(n: int) -> int:
@@ -198,7 +202,15 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--h", type=int, nargs="+", default=[64, 128], help="1/h values")
     ap.add_argument("--repeat", type=int, default=5)
+    ap.add_argument(
+        "--domain",
+        choices=["auto", "fixed"],
+        default="auto",
+        help="our rectangle: the bounding box of S0 (auto) or the paper's 1 x 2 (fixed)",
+    )
     args = ap.parse_args()
+    global DOMAIN
+    DOMAIN = args.domain
     try:
         import tamaas
     except ImportError as exc:
@@ -210,7 +222,8 @@ def main() -> None:
     print(
         f"Half-space Hertz (lam = inf, A = 0, a0 = b0 = {A0}, delta = {DELTA}); "
         f"wedgecontact {wc.__version__}, Tamaas {tamaas.__version__}, "
-        f"Python {platform.python_version()}; medians of {args.repeat} interleaved runs. "
+        f"Python {platform.python_version()}; domain {DOMAIN!r}; "
+        f"medians of {args.repeat} interleaved runs, load average {os.getloadavg()[0]:.1f}. "
         f"Tamaas unit-cell influence / exact = {calib:.9f}."
     )
     print()
