@@ -7,9 +7,10 @@ Scene: ``lam = inf`` (half-space), ``A = 0`` (bare), ``a0 = b0 = 0.3``,
 ``delta = 0.05``, solved by ``wedgecontact.solve(scene, h=h)`` (one fixed
 grid, its automatic rectangle, or with ``--domain fixed`` the paper's 1 x 2).
 Tamaas 2.9 ``PolonskyKeerRey`` with the non-periodic DC-FFT operator
-(``registerNonPeriodic(model, "dcfft")``) is then given the same nodes (one cell of side ``h`` centred on each of our nodes, so the
-rectangle is ``nx h`` by ``ny h``), the same surface ``-a0 x^2 - b0 y^2`` at
-those nodes and the same total force. ``E = 1/pi``, ``nu = 0``: the paper's
+(``registerNonPeriodic(model, "dcfft")``) is then given the same nodes (one
+cell of side ``h`` centred on each of our nodes, so the rectangle is ``nx h``
+by ``ny h``), the same surface ``-a0 x^2 - b0 y^2`` at those nodes and the
+same total force. ``E = 1/pi``, ``nu = 0``: the paper's
 dimensionless units (``E* = 1/pi``, checked below by a unit cell load).
 
 Two comparisons, interleaved run by run (same load on both), medians of
