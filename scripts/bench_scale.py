@@ -1,12 +1,12 @@
 #!/usr/bin/env python3
 """Cost against grid size, and 1 against 2 threads.
 
-    python3 scripts/bench_scale.py scale [--max-k 128] [--out docs/study]
+    python3 scripts/bench_scale.py scale [--max-k 128] [--out docs/study] [--from-json FILE]
     python3 scripts/bench_scale.py threads [--repeat 3]
 
 ``scale``: the bare Table 1 scenes (``A = 0``, alpha = 90 deg, delta = 0.05)
 for the sliding, clamped and free faces at fixed ``h = 1/16 ... 1/max-k``
-(``solve(scene, h=h)``: one grid, its automatic rectangle). Each point runs in
+(``solve(scene, h=h)``, its automatic rectangle). Each point runs in
 a fresh child process, which reports its wall time, the solver's timings
 (kernel, assembly, iteration), the iterations and its peak RSS
 (``ru_maxrss``); the RSS of a child that only imports wedgecontact is
@@ -15,7 +15,8 @@ the last three grids (and the last two). A fixed-``h`` solve also solves the
 grids ``2 h`` and ``4 h`` for its error estimate: the wall time and the
 solver's timings include them (about a third more than the finest grid
 alone at ``N^1``). Writes ``OUT/scale.md``, ``OUT/scale.json`` (the rows) and
-``OUT/scale.png``.
+``OUT/scale.png``; ``--from-json OUT/scale.json`` re-renders them without
+measuring.
 
 ``threads``: ``wedgecontact.table1()`` (tol 1e-4) in child processes with
 ``RAYON_NUM_THREADS=1`` and ``=2``, alternating, ``--repeat`` runs each;
@@ -105,12 +106,19 @@ def scale(max_k: int, out: str) -> None:
                 file=sys.stderr,
             )
         series[face] = rows
+    render(series, base, max_k, out)
+
+
+def render(series: Dict[str, List[Dict[str, Any]]], base: float, max_k: int, out: str) -> None:
+    """Write ``OUT/scale.md``, ``OUT/scale.json`` and ``OUT/scale.png`` from the rows."""
     lines = [
         "# Cost against grid size (bare Table 1 scenes)",
         "",
         "Written by `python3 scripts/bench_scale.py scale "
-        f"--max-k {max_k}`: `solve(Scene(face=..., compliance=0), h=h)`, one grid, "
-        "automatic rectangle, each point a fresh process; peak RSS minus that of a "
+        f"--max-k {max_k}`: `solve(Scene(face=..., compliance=0), h=h)`, automatic "
+        "rectangle, each point a fresh process; the times include the `2 h` and `4 h` "
+        "grids of the error estimate (the solver's timings are summed over its grids; "
+        "`iterations` is the finest grid's); peak RSS minus that of a "
         f"process that only imports wedgecontact ({base:.0f} MiB). Times are wall "
         "seconds on the shared 2-core machine (noisy: compare exponents, not digits).",
         "",
@@ -157,7 +165,7 @@ def scale(max_k: int, out: str) -> None:
     with open(os.path.join(out, "scale.md"), "w") as f:
         f.write("\n".join(lines))
     with open(os.path.join(out, "scale.json"), "w") as f:
-        json.dump({"baseline_rss_mib": base, "series": series}, f, indent=1)
+        json.dump({"baseline_rss_mib": base, "max_k": max_k, "series": series}, f, indent=1)
     print("\n".join(lines))
     try:
         import matplotlib
@@ -226,11 +234,17 @@ def main() -> None:
     s = sub.add_parser("scale")
     s.add_argument("--max-k", type=int, default=128, help="finest grid 1/h (16..256)")
     s.add_argument("--out", default=os.path.join("docs", "study"))
+    s.add_argument("--from-json", help="re-render OUT from a scale.json instead of measuring")
     t = sub.add_parser("threads")
     t.add_argument("--repeat", type=int, default=3)
     args = ap.parse_args()
     if args.cmd == "scale":
-        scale(args.max_k, args.out)
+        if args.from_json:
+            with open(args.from_json) as f:
+                d = json.load(f)
+            render(d["series"], d["baseline_rss_mib"], d.get("max_k", args.max_k), args.out)
+        else:
+            scale(args.max_k, args.out)
     else:
         threads(args.repeat)
 
