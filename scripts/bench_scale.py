@@ -2,6 +2,7 @@
 """Cost against grid size, and 1 against 2 threads.
 
     python3 scripts/bench_scale.py scale [--max-k 128] [--out docs/study] [--from-json FILE]
+    python3 scripts/bench_scale.py edge [--k 16]
     python3 scripts/bench_scale.py threads [--repeat 3]
 
 ``scale``: the bare Table 1 scenes (``A = 0``, alpha = 90 deg, delta = 0.05)
@@ -17,6 +18,10 @@ solver's timings include them (about a third more than the finest grid
 alone at ``N^1``). Writes ``OUT/scale.md``, ``OUT/scale.json`` (the rows) and
 ``OUT/scale.png``; ``--from-json OUT/scale.json`` re-renders them without
 measuring.
+
+``edge``: the bare clamped scene with the punch near the edge of the wedge,
+``lam - eps = 0.5, 0.1, 0.01`` (``lam = 1, 0.6, 0.51``) at ``h = 1/k``: wall
+time, its ratio to ``lam = 1``, kernel and iteration seconds, peak RSS.
 
 ``threads``: ``wedgecontact.table1()`` (tol 1e-4) in child processes with
 ``RAYON_NUM_THREADS=1`` and ``=2``, alternating, ``--repeat`` runs each;
@@ -42,8 +47,8 @@ FACES = ("sliding", "clamped", "free")
 CHILD_SOLVE = """
 import json, math, resource, sys, time
 import wedgecontact as wc
-face, h = sys.argv[1], float(sys.argv[2])
-scene = wc.Scene(face=face, compliance=0.0)
+face, h, lam = sys.argv[1], float(sys.argv[2]), float(sys.argv[3])
+scene = wc.Scene(face=face, compliance=0.0, lam=lam)
 t0 = time.perf_counter()
 sol = wc.solve(scene, h=h)
 wall = time.perf_counter() - t0
@@ -94,7 +99,7 @@ def scale(max_k: int, out: str) -> None:
     for face in FACES:
         rows = []
         for k in ks:
-            r = child(CHILD_SOLVE, [face, repr(1.0 / k)])
+            r = child(CHILD_SOLVE, [face, repr(1.0 / k), "1.0"])
             r["h"] = 1.0 / k
             r["rss_mib"] = r["rss_kib"] / 1024.0 - base
             rows.append(r)
@@ -196,6 +201,29 @@ def render(series: Dict[str, List[Dict[str, Any]]], base: float, max_k: int, out
     fig.savefig(os.path.join(out, "scale.png"), dpi=110)
 
 
+def edge(h: float) -> None:
+    """Bare clamped scene near the edge: lam - eps = 0.5, 0.1, 0.01 at fixed h."""
+    base = child(CHILD_BASE, [])["rss_kib"] / 1024.0
+    print(
+        f"Bare clamped Table 1 scene (eps = 0.5) at h = 1/{round(1 / h)}, fresh process per "
+        f"point (load average {os.getloadavg()[0]:.1f}):"
+    )
+    print()
+    print(
+        "| lam - eps | wall [s] | ratio to lam = 1 | kernel [s] | iteration [s] | peak RSS [MiB] |"
+    )
+    print("|---|---|---|---|---|---|")
+    ref = None
+    for gap in (0.5, 0.1, 0.01):
+        r = child(CHILD_SOLVE, ["clamped", repr(h), repr(0.5 + gap)])
+        ref = ref or r["wall"]
+        t = r["timings"]
+        print(
+            f"| {gap} | {r['wall']:.3g} | {r['wall'] / ref:.1f} | {t['kernel']:.3g} "
+            f"| {t['iteration']:.3g} | {r['rss_kib'] / 1024.0 - base:.0f} |"
+        )
+
+
 def threads(repeat: int) -> None:
     runs: Dict[str, List[Dict[str, Any]]] = {"1": [], "2": []}
     for _ in range(repeat):
@@ -235,6 +263,8 @@ def main() -> None:
     s.add_argument("--max-k", type=int, default=128, help="finest grid 1/h (16..256)")
     s.add_argument("--out", default=os.path.join("docs", "study"))
     s.add_argument("--from-json", help="re-render OUT from a scale.json instead of measuring")
+    e = sub.add_parser("edge")
+    e.add_argument("--k", type=int, default=16, help="grid 1/h")
     t = sub.add_parser("threads")
     t.add_argument("--repeat", type=int, default=3)
     args = ap.parse_args()
@@ -245,6 +275,8 @@ def main() -> None:
             render(d["series"], d["baseline_rss_mib"], d.get("max_k", args.max_k), args.out)
         else:
             scale(args.max_k, args.out)
+    elif args.cmd == "edge":
+        edge(1.0 / args.k)
     else:
         threads(args.repeat)
 
