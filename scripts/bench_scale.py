@@ -1,0 +1,285 @@
+#!/usr/bin/env python3
+"""Cost against grid size, and 1 against 2 threads.
+
+    python3 scripts/bench_scale.py scale [--max-k 128] [--out docs/study] [--from-json FILE]
+    python3 scripts/bench_scale.py edge [--k 16]
+    python3 scripts/bench_scale.py threads [--repeat 3]
+
+``scale``: the bare Table 1 scenes (``A = 0``, alpha = 90 deg, delta = 0.05)
+for the sliding, clamped and free faces at fixed ``h = 1/16 ... 1/max-k``
+(``solve(scene, h=h)``, its automatic rectangle). Each point runs in
+a fresh child process, which reports its wall time, the solver's timings
+(kernel, assembly, iteration), the iterations and its peak RSS
+(``ru_maxrss``); the RSS of a child that only imports wedgecontact is
+subtracted. Exponents ``p`` of ``time ~ N^p`` and ``RSS ~ N^p`` are fitted on
+the last three grids (and the last two). A fixed-``h`` solve also solves the
+grids ``2 h`` and ``4 h`` for its error estimate: the wall time and the
+solver's timings include them (about a third more than the finest grid
+alone at ``N^1``). Writes ``OUT/scale.md``, ``OUT/scale.json`` (the rows) and
+``OUT/scale.png``; ``--from-json OUT/scale.json`` re-renders them without
+measuring.
+
+``edge``: the bare clamped scene with the punch near the edge of the wedge,
+``lam - eps = 0.5, 0.1, 0.01`` (``lam = 1, 0.6, 0.51``) at ``h = 1/k``: wall
+time, its ratio to ``lam = 1``, kernel and iteration seconds, peak RSS.
+
+``threads``: ``wedgecontact.table1()`` (tol 1e-4) in child processes with
+``RAYON_NUM_THREADS=1`` and ``=2``, alternating, ``--repeat`` runs each;
+prints the median wall times, their ratio, and whether every number of the
+two runs (``q``, ``P``, ``h`` of each row, and the bytes of the pressure of
+the coated sliding scene at ``h = 1/32``) is bit-identical.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import statistics
+import subprocess
+import sys
+from typing import Any, Dict, List, Optional, Sequence
+
+import numpy as np
+
+FACES = ("sliding", "clamped", "free")
+
+CHILD_SOLVE = """
+import json, math, resource, sys, time
+import wedgecontact as wc
+face, h, lam = sys.argv[1], float(sys.argv[2]), float(sys.argv[3])
+scene = wc.Scene(face=face, compliance=0.0, lam=lam)
+t0 = time.perf_counter()
+sol = wc.solve(scene, h=h)
+wall = time.perf_counter() - t0
+print(json.dumps({"wall": wall, "nodes": int(sol.x.size * sol.y.size),
+    "grid": [int(sol.x.size), int(sol.y.size)], "timings": dict(sol.timings),
+    "iterations": int(sol.iterations), "levels": len(sol.levels), "force": sol.force,
+    "rss_kib": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss}))
+"""
+
+CHILD_BASE = """
+import json, resource
+import wedgecontact as wc
+print(json.dumps({"rss_kib": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss}))
+"""
+
+CHILD_TABLE1 = """
+import hashlib, json, time
+import wedgecontact as wc
+t0, c0 = time.perf_counter(), time.process_time()
+rows = wc.table1()
+wall, cpu = time.perf_counter() - t0, time.process_time() - c0
+sol = wc.solve(wc.Scene(), h=1 / 32)
+digest = hashlib.sha256(sol.pressure.tobytes()).hexdigest()
+nums = [[r["problem"], r["compliance"], r["h"], r["force"], r["q"]] for r in rows]
+print(json.dumps({"wall": wall, "cpu": cpu, "rows": repr(nums), "pressure_sha256": digest}))
+"""
+
+
+def child(code: str, args: List[str], env: Optional[Dict[str, str]] = None) -> Dict[str, Any]:
+    out = subprocess.run(
+        [sys.executable, "-c", code, *args],
+        capture_output=True,
+        text=True,
+        check=True,
+        env=dict(os.environ, **(env or {})),
+    )
+    return json.loads(out.stdout.strip().splitlines()[-1])
+
+
+def fit(n: Sequence[float], t: Sequence[float]) -> float:
+    return float(np.polyfit(np.log(n), np.log(t), 1)[0])
+
+
+def scale(max_k: int, out: str) -> None:
+    ks = [k for k in (16, 32, 64, 128, 256) if k <= max_k]
+    base = child(CHILD_BASE, [])["rss_kib"] / 1024.0
+    series: Dict[str, List[Dict[str, Any]]] = {}
+    for face in FACES:
+        rows = []
+        for k in ks:
+            r = child(CHILD_SOLVE, [face, repr(1.0 / k), "1.0"])
+            r["h"] = 1.0 / k
+            r["rss_mib"] = r["rss_kib"] / 1024.0 - base
+            rows.append(r)
+            print(
+                f"{face:8} h=1/{k:<4} N={r['nodes']:7d} wall {r['wall']:8.3f} s "
+                f"(kernel {r['timings']['kernel']:.3f}, assembly {r['timings']['assembly']:.3f}, "
+                f"iteration {r['timings']['iteration']:.3f}; {r['iterations']} it) "
+                f"RSS {r['rss_mib']:.0f} MiB",
+                file=sys.stderr,
+            )
+        series[face] = rows
+    render(series, base, max_k, out)
+
+
+def render(series: Dict[str, List[Dict[str, Any]]], base: float, max_k: int, out: str) -> None:
+    """Write ``OUT/scale.md``, ``OUT/scale.json`` and ``OUT/scale.png`` from the rows."""
+    lines = [
+        "# Cost against grid size (bare Table 1 scenes)",
+        "",
+        "Written by `python3 scripts/bench_scale.py scale "
+        f"--max-k {max_k}`: `solve(Scene(face=..., compliance=0), h=h)`, automatic "
+        "rectangle, each point a fresh process; the times include the `2 h` and `4 h` "
+        "grids of the error estimate (the solver's timings are summed over its grids; "
+        "`iterations` is the finest grid's); peak RSS minus that of a "
+        f"process that only imports wedgecontact ({base:.0f} MiB). Times are wall "
+        "seconds on the shared 2-core machine (noisy: compare exponents, not digits).",
+        "",
+        "| face | h | nodes N | wall [s] | kernel [s] | assembly [s] | iteration [s] "
+        "| iterations | s per iteration | peak RSS [MiB] |",
+        "|---|---|---|---|---|---|---|---|---|---|",
+    ]
+    for face, rows in series.items():
+        for r in rows:
+            t = r["timings"]
+            per = t["iteration"] / max(r["iterations"], 1)
+            lines.append(
+                f"| {face} | 1/{round(1 / r['h'])} | {r['nodes']} | {r['wall']:.3g} "
+                f"| {t['kernel']:.3g} | {t['assembly']:.3g} | {t['iteration']:.3g} "
+                f"| {r['iterations']} | {per:.3g} | {r['rss_mib']:.0f} |"
+            )
+    lines += [
+        "",
+        "Fitted exponents `p` of `~ N^p` on the last three grids (in brackets: "
+        "between the last two):",
+        "",
+        "| face | wall | kernel + assembly | iteration | per iteration | iterations | peak RSS |",
+        "|---|---|---|---|---|---|---|",
+    ]
+    for face, rows in series.items():
+
+        def ex(key: Any, rows: List[Dict[str, Any]] = rows) -> str:
+            p = [
+                fit([r["nodes"] for r in tail], [max(key(r), 1e-6) for r in tail])
+                for tail in (rows[-3:], rows[-2:])
+            ]
+            return f"{p[0]:.2f} ({p[1]:.2f})"
+
+        lines.append(
+            f"| {face} | {ex(lambda r: r['wall'])} "
+            f"| {ex(lambda r: r['timings']['kernel'] + r['timings']['assembly'])} "
+            f"| {ex(lambda r: r['timings']['iteration'])} "
+            f"| {ex(lambda r: r['timings']['iteration'] / max(r['iterations'], 1))} "
+            f"| {ex(lambda r: r['iterations'])} "
+            f"| {ex(lambda r: r['rss_mib'])} |"
+        )
+    lines.append("")
+    os.makedirs(out, exist_ok=True)
+    with open(os.path.join(out, "scale.md"), "w") as f:
+        f.write("\n".join(lines))
+    with open(os.path.join(out, "scale.json"), "w") as f:
+        json.dump({"baseline_rss_mib": base, "max_k": max_k, "series": series}, f, indent=1)
+    print("\n".join(lines))
+    try:
+        import matplotlib
+
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError:
+        return
+    fig, ax = plt.subplots(1, 2, figsize=(11, 4.4))
+    for c, (face, rows) in enumerate(series.items()):
+        n = [r["nodes"] for r in rows]
+        ax[0].loglog(n, [r["wall"] for r in rows], "o-", color=f"C{c}", label=f"{face}: wall")
+        ax[0].loglog(
+            n,
+            [max(r["timings"]["iteration"], 1e-6) for r in rows],
+            "s--",
+            color=f"C{c}",
+            label=f"{face}: iteration",
+        )
+        ax[1].loglog(n, [max(r["rss_mib"], 0.1) for r in rows], "o-", color=f"C{c}", label=face)
+    for a, yl in zip(ax, ("seconds", "peak RSS above baseline [MiB]")):
+        a.set_xlabel("grid nodes N")
+        a.set_ylabel(yl)
+        a.grid(alpha=0.3)
+        a.legend(fontsize=7)
+    ax[0].set_title("bare Table 1 scenes, one grid each", fontsize=9)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "scale.png"), dpi=110)
+
+
+def edge(h: float) -> None:
+    """Bare clamped scene near the edge: lam - eps = 0.5, 0.1, 0.01 at fixed h."""
+    base = child(CHILD_BASE, [])["rss_kib"] / 1024.0
+    print(
+        f"Bare clamped Table 1 scene (eps = 0.5) at h = 1/{round(1 / h)}, fresh process per "
+        f"point (load average {os.getloadavg()[0]:.1f}):"
+    )
+    print()
+    print(
+        "| lam - eps | wall [s] | ratio to lam = 1 | kernel [s] | iteration [s] | peak RSS [MiB] |"
+    )
+    print("|---|---|---|---|---|---|")
+    ref = None
+    for gap in (0.5, 0.1, 0.01):
+        r = child(CHILD_SOLVE, ["clamped", repr(h), repr(0.5 + gap)])
+        ref = ref or r["wall"]
+        t = r["timings"]
+        print(
+            f"| {gap} | {r['wall']:.3g} | {r['wall'] / ref:.1f} | {t['kernel']:.3g} "
+            f"| {t['iteration']:.3g} | {r['rss_kib'] / 1024.0 - base:.0f} |"
+        )
+
+
+def threads(repeat: int) -> None:
+    runs: Dict[str, List[Dict[str, Any]]] = {"1": [], "2": []}
+    for _ in range(repeat):
+        for n in ("1", "2"):
+            runs[n].append(child(CHILD_TABLE1, [], {"RAYON_NUM_THREADS": n}))
+    t1 = statistics.median(r["wall"] for r in runs["1"])
+    t2 = statistics.median(r["wall"] for r in runs["2"])
+    c1 = statistics.median(r["cpu"] for r in runs["1"])
+    c2 = statistics.median(r["cpu"] for r in runs["2"])
+    load = os.getloadavg()[0]
+    keys = ("rows", "pressure_sha256")
+    ident = all(r[k] == runs["1"][0][k] for rr in runs.values() for r in rr for k in keys)
+    print(
+        f"Table 1 (tol 1e-4), medians of {repeat} alternating fresh processes "
+        f"(load average {load:.1f} at the end; on a machine with fewer free cores "
+        "than threads the wall ratio understates the speed-up, CPU seconds show the overhead):"
+    )
+    print()
+    print("| threads | wall [s] (median) | CPU [s] (median) | all runs, wall |")
+    print("|---|---|---|---|")
+    for n, t, c in (("1", t1, c1), ("2", t2, c2)):
+        walls = ", ".join(f"{r['wall']:.3g}" for r in runs[n])
+        print(f"| {n} | {t:.3g} | {c:.3g} | {walls} |")
+    print()
+    print(
+        f"speed-up 1 -> 2 threads: {t1 / t2:.2f}x wall, CPU ratio {c2 / c1:.2f}; "
+        f"bit-identical results: {ident}"
+    )
+    if not ident:
+        sys.exit(1)
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    sub = ap.add_subparsers(dest="cmd", required=True)
+    s = sub.add_parser("scale")
+    s.add_argument("--max-k", type=int, default=128, help="finest grid 1/h (16..256)")
+    s.add_argument("--out", default=os.path.join("docs", "study"))
+    s.add_argument("--from-json", help="re-render OUT from a scale.json instead of measuring")
+    e = sub.add_parser("edge")
+    e.add_argument("--k", type=int, default=16, help="grid 1/h")
+    t = sub.add_parser("threads")
+    t.add_argument("--repeat", type=int, default=3)
+    args = ap.parse_args()
+    if args.cmd == "scale":
+        if args.from_json:
+            with open(args.from_json) as f:
+                d = json.load(f)
+            render(d["series"], d["baseline_rss_mib"], d.get("max_k", args.max_k), args.out)
+        else:
+            scale(args.max_k, args.out)
+    elif args.cmd == "edge":
+        edge(1.0 / args.k)
+    else:
+        threads(args.repeat)
+
+
+if __name__ == "__main__":
+    main()
