@@ -41,6 +41,7 @@ pub mod operator;
 pub mod punch;
 pub mod refine;
 pub mod scene;
+pub mod serde_inf;
 pub mod solution;
 pub mod table1;
 pub mod units;

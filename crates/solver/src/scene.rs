@@ -65,7 +65,9 @@ pub struct Scene {
     pub alpha: f64,
     /// Poisson ratio.
     pub nu: f64,
-    /// `lambda = a / b`: distance of the rectangle's centre from the edge; `inf` = half-space.
+    /// `lambda = a / b`: distance of the rectangle's centre from the edge;
+    /// `inf` = half-space (`"inf"` in JSON, see [`crate::serde_inf`]).
+    #[serde(with = "crate::serde_inf")]
     pub lam: f64,
     /// Half-width `eps = c / b` of the rectangle `S` across the edge.
     pub eps: f64,

@@ -35,57 +35,6 @@ use crate::scene::{Load, Scene};
 use crate::solution::Solution;
 use crate::SolveOptions;
 
-/// `a` and `R1`, `R2` may be infinite: JSON has no infinity, so these are
-/// written as the string `"inf"` (also read: `"Infinity"`, `null`).
-mod maybe_inf {
-    use serde::{de, Deserialize, Deserializer, Serializer};
-
-    pub fn serialize<S: Serializer>(v: &f64, s: S) -> Result<S::Ok, S::Error> {
-        if *v == f64::INFINITY {
-            s.serialize_str("inf")
-        } else {
-            s.serialize_f64(*v)
-        }
-    }
-
-    #[derive(Deserialize)]
-    #[serde(untagged)]
-    enum NumOrStr {
-        Num(f64),
-        Str(String),
-        Null(()),
-    }
-
-    /// For an optional length: absent is `None` (the field is skipped when `None`).
-    pub mod opt {
-        use serde::{Deserializer, Serializer};
-
-        pub fn serialize<S: Serializer>(v: &Option<f64>, s: S) -> Result<S::Ok, S::Error> {
-            match v {
-                Some(v) => super::serialize(v, s),
-                None => s.serialize_none(),
-            }
-        }
-
-        pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<Option<f64>, D::Error> {
-            super::deserialize(d).map(Some)
-        }
-    }
-
-    pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<f64, D::Error> {
-        match NumOrStr::deserialize(d)? {
-            NumOrStr::Num(v) => Ok(v),
-            NumOrStr::Null(()) => Ok(f64::INFINITY),
-            NumOrStr::Str(s) if matches!(s.as_str(), "inf" | "Infinity" | "+inf") => {
-                Ok(f64::INFINITY)
-            }
-            NumOrStr::Str(s) => Err(de::Error::custom(format!(
-                "expected a number or \"inf\", got {s:?}"
-            ))),
-        }
-    }
-}
-
 fn default_face() -> Face {
     Face::Sliding
 }
@@ -124,7 +73,7 @@ pub struct PhysicalScene {
     #[serde(
         rename = "R1",
         default,
-        with = "maybe_inf::opt",
+        with = "crate::serde_inf::opt",
         skip_serializing_if = "Option::is_none"
     )]
     pub r1: Option<f64>,
@@ -133,7 +82,7 @@ pub struct PhysicalScene {
     #[serde(
         rename = "R2",
         default,
-        with = "maybe_inf::opt",
+        with = "crate::serde_inf::opt",
         skip_serializing_if = "Option::is_none"
     )]
     pub r2: Option<f64>,
@@ -141,7 +90,7 @@ pub struct PhysicalScene {
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub punch: Option<Profile>,
     /// Distance of the punch axis from the edge, m; `inf` = half-space.
-    #[serde(with = "maybe_inf")]
+    #[serde(with = "crate::serde_inf")]
     pub a: f64,
     /// Coating compliance `A`, m / Pa^beta (default 0: bare wedge).
     #[serde(rename = "A", default)]

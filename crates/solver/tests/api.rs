@@ -275,3 +275,24 @@ fn scene_serde_round_trip_rejects_unknown_fields() {
     let v: serde_json::Value = serde_json::to_value(&sol).unwrap();
     assert!(v["timings"]["total"].as_f64().unwrap() >= 0.0);
 }
+
+#[test]
+fn half_space_scene_round_trips_through_serde() {
+    let mut s = Scene::table1(Face::Sliding, 0.3);
+    s.lam = f64::INFINITY;
+    s.load = Load::Force {
+        force: 0.002,
+        center: Some(0.1),
+    };
+    let json = serde_json::to_string(&s).unwrap();
+    assert!(json.contains(r#""lam":"inf""#), "{json}");
+    let back: Scene = serde_json::from_str(&json).unwrap();
+    assert_eq!(back, s);
+    assert!(back.is_half_space() && back.validate().is_ok());
+    // null (serde_json's own form of a non-finite f64) reads as the half-space too
+    let null = json.replace(r#""lam":"inf""#, r#""lam":null"#);
+    assert_eq!(serde_json::from_str::<Scene>(&null).unwrap(), s);
+    let bad = json.replace(r#""lam":"inf""#, r#""lam":"far""#);
+    let err = serde_json::from_str::<Scene>(&bad).unwrap_err().to_string();
+    assert!(err.contains("\"far\""), "{err}");
+}
