@@ -6,6 +6,7 @@ import os
 import signal
 import threading
 import time
+import typing
 
 import numpy as np
 import pytest
@@ -319,3 +320,31 @@ def test_gil_is_released_during_solve():
     t.join()
     assert len(gaps) > 5
     assert max(gaps) < 0.25
+
+
+def test_solution_fields_are_the_rust_serde_fields():
+    sol = wc.solve(wc.Scene(compliance=0.5), h=0.25)
+    rust = sol._raw.to_dict()
+    # one list in Rust (solution.rs), one typed list here; they must agree
+    assert sol.fields == tuple(rust)
+    assert set(typing.get_type_hints(wc.Solution)) == set(rust)
+    assert sol.pressure.shape == (len(rust["y"]), len(rust["x"]))
+    assert sol.pressure.ravel().tolist() == rust["pressure"]
+    r = rust["rectangle"]
+    assert sol.rectangle == (r["x_lo"], r["x_hi"], -r["y_half"], r["y_half"])
+    assert not sol.pressure.flags.writeable
+    d = sol.to_dict(arrays=False)
+    assert set(rust) - set(d) == {"x", "y", "pressure", "contact", "residuals"}
+    json.dumps(d, allow_nan=False)
+
+
+def test_half_space_scene_round_trips_through_rust_serde():
+    s = wc.Scene(lam=math.inf, force=0.002, center=0.1)
+    text = s.to_json()
+    d = json.loads(text)
+    assert d["lam"] == "inf" and d["load"] == {"force": {"force": 0.002, "center": 0.1}}
+    native = wc._core.Scene.from_json(text)  # Rust reads its own JSON back
+    assert native.to_rust_json() == text
+    assert wc.Scene.from_json(text) == s
+    with pytest.raises(ValueError, match="far"):
+        wc._core.Scene.from_json(text.replace('"inf"', '"far"'))

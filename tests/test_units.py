@@ -134,3 +134,17 @@ def test_contact_size_of_the_table1_scene():
     assert sy == pytest.approx((ys.max() - ys.min() + sol.h) / 2)
     assert 0 < sx <= 0.5 + sol.h / 2 and 0 < sy <= 1 + sol.h / 2
     assert wc.solve(wc.Scene(delta=-0.1), h=0.125).contact_size == (0.0, 0.0)
+
+
+def test_half_space_solution_in_si():
+    ps = wc.PhysicalScene(**{**BASE, "a": math.inf})
+    assert math.isinf(ps.to_scene().lam)
+    sol = wc.solve(ps, h=0.25)
+    d = sol.dimensionless
+    # x from the punch axis: the origin rule of units.rs
+    assert sol.x_origin == 0.0 and sol.half_space and sol.edge == -math.inf
+    np.testing.assert_allclose(sol.x, ps.b * d.x, rtol=1e-15)
+    j, i = d.y.size // 2, d.x.size // 3
+    q = d.pressure[j, i] * 2 * math.pi * ps.theta
+    assert sol.pressure_at(ps.b * d.x[i], ps.b * d.y[j]) == pytest.approx(q, rel=1e-14)
+    assert set(sol.fields) <= set(sol.to_dict()["si"])

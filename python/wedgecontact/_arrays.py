@@ -6,6 +6,7 @@ arrays; everything here only reshapes and converts, it computes nothing.
 
 from __future__ import annotations
 
+import math
 from typing import Any, Callable, Tuple, Union
 
 import numpy as np
@@ -41,6 +42,15 @@ def as_real(value: Any, name: str) -> float:
     if np.iscomplexobj(value):
         raise TypeError(f"{name} must be a real number, got {type(value).__name__}")
     return float(value)
+
+
+def serde_inf(value: Any) -> Any:
+    """Read the Rust serde form of a value that may be infinite
+    (``wedgecontact_solver::serde_inf``): ``"inf"``, ``"Infinity"``, ``"+inf"``
+    and ``None`` are ``math.inf``; anything else is returned as it is."""
+    if value is None or (isinstance(value, str) and value in ("inf", "Infinity", "+inf")):
+        return math.inf
+    return value
 
 
 def broadcast_call(

@@ -6,7 +6,7 @@ import argparse
 import json
 import math
 import sys
-from typing import Any, Union
+from typing import Any
 
 from ._errors import ConvergenceError
 
@@ -50,7 +50,6 @@ def _g(v: float) -> str:
 
 
 def _solve(args: argparse.Namespace) -> int:
-    from ._physical import PhysicalSolution
     from ._solver import solve
 
     try:
@@ -59,16 +58,14 @@ def _solve(args: argparse.Namespace) -> int:
         print(f"wedgecontact: error: {exc}", file=sys.stderr)
         return 2
     try:
-        sol: Union[Any, PhysicalSolution] = solve(
-            scene, tol=args.tol, h=args.h, method=args.method, domain=args.domain
-        )
+        sol: Any = solve(scene, tol=args.tol, h=args.h, method=args.method, domain=args.domain)
     except ConvergenceError as exc:
         print(f"wedgecontact: error: {exc}", file=sys.stderr)
         return 1
     except (ValueError, TypeError) as exc:
         print(f"wedgecontact: error: {exc}", file=sys.stderr)
         return 2
-    physical = isinstance(sol, PhysicalSolution)
+    physical = scene.units == "SI"
     d = sol.dimensionless if physical else sol
     print(f"scene          {args.scene} ({'SI units' if physical else 'dimensionless'})")
     if physical:
@@ -93,7 +90,7 @@ def _solve(args: argparse.Namespace) -> int:
         )
         print(f"indentation    delta = {_g(d.delta)}, gamma = {_g(d.gamma)}")
     print(f"method         {d.method}, {d.iterations} iterations, h = {d.h:g}")
-    force_control = (scene.to_scene() if physical else scene).force_control
+    force_control = scene.force_control
     print(
         f"error estimate {_g(d.error_estimate)} (relative, of {'delta' if force_control else 'P'})"
     )

@@ -3,14 +3,14 @@
 from __future__ import annotations
 
 import dataclasses
-from typing import Any, List, Optional, Union
+from typing import Any, List, Optional
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from ._arrays import as_real_array
-from ._physical import PhysicalScene
-from ._solver import Scene, solve
+from ._scene import SceneLike
+from ._solver import solve
 
 __all__ = ["Curve", "curve"]
 
@@ -44,7 +44,7 @@ class Curve:
 
 
 def curve(
-    scene: Union[Scene, PhysicalScene],
+    scene: SceneLike,
     deltas: Optional[ArrayLike] = None,
     forces: Optional[ArrayLike] = None,
     **solve_kwargs: Any,
@@ -65,32 +65,26 @@ def curve(
     loads = as_real_array(given, name).astype(float).reshape(-1)
     if loads.size == 0:
         raise ValueError(f"{name} is empty")
-    physical = isinstance(scene, PhysicalScene)
-    if not physical and not isinstance(scene, Scene):
+    if not isinstance(scene, SceneLike):
         raise TypeError(f"scene must be a Scene or PhysicalScene, got {type(scene).__name__}")
-    sols = []
-    for v in loads:
-        if physical:
-            s = (
-                scene.replace(delta=float(v), P=None, H=None)
-                if deltas is not None
-                else scene.replace(P=float(v), delta=None, gamma=0.0)
-            )
-        else:
-            s = (
-                scene.replace(delta=float(v), force=None, center=None)
-                if deltas is not None
-                else scene.replace(force=float(v))
-            )
-        sols.append(solve(s, **solve_kwargs))  # type: ignore[arg-type]  # solve takes both kinds
+    sols = [
+        solve(
+            scene.with_load(delta=float(v))
+            if deltas is not None
+            else scene.with_load(force=float(v)),
+            **solve_kwargs,
+        )
+        for v in loads
+    ]
+    per_point = {
+        f.name: np.array([getattr(s, f.name) for s in sols], dtype=float)
+        for f in dataclasses.fields(Curve)
+        if f.name not in ("units", "method", "solutions")
+    }
+    per_point["contact_size"] = per_point["contact_size"].reshape(-1, 2)
     return Curve(
-        units="SI" if physical else "dimensionless",
-        delta=np.array([s.delta for s in sols]),
-        force=np.array([s.force for s in sols]),
-        center=np.array([s.center for s in sols]),
-        gamma=np.array([s.gamma for s in sols]),
-        contact_size=np.array([s.contact_size for s in sols], dtype=float).reshape(-1, 2),
-        error_estimate=np.array([s.error_estimate for s in sols]),
+        units=scene.units,
         method=[s.method for s in sols],
         solutions=sols,
+        **per_point,
     )

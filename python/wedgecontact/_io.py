@@ -25,31 +25,18 @@ def clean(v: Any) -> Any:
     return v
 
 
+# Array fields of the serde forms, left out by ``arrays=False``.
+_ARRAYS = ("x", "y", "pressure", "contact", "residuals")
+
+
 def solution_dict(sol: Any, arrays: bool = True) -> Dict[str, Any]:
-    """The fields of a :class:`Solution` as plain data (arrays as nested lists
-    when ``arrays``; ``pressure[j][i]`` at ``(x[i], y[j])``)."""
+    """Every field of a :class:`Solution` (the Rust serde form's) as plain
+    data, with the scene and the contact size (arrays as nested lists when
+    ``arrays``; ``pressure[j][i]`` at ``(x[i], y[j])``)."""
     scene = getattr(sol, "scene", None)
-    d: Dict[str, Any] = {
-        "scene": scene.to_dict() if scene is not None else None,
-        "force": sol.force,
-        "center": sol.center,
-        "delta": sol.delta,
-        "gamma": sol.gamma,
-        "contact_size": list(sol.contact_size),
-        "h": sol.h,
-        "rectangle": list(sol.rectangle),
-        "method": sol.method,
-        "iterations": sol.iterations,
-        "error_estimate": sol.error_estimate,
-        "estimate_rule": sol.estimate_rule,
-        "force_value": sol.force_value,
-        "levels": [list(level) for level in sol.levels],
-        "no_contact": sol.no_contact,
-        "attempts": list(sol.attempts),
-        "timings": dict(sol.timings),
-    }
-    if arrays:
-        d.update(x=sol.x, y=sol.y, pressure=sol.pressure, residuals=sol.residuals)
+    d: Dict[str, Any] = {"scene": scene.to_dict() if scene is not None else None}
+    d.update((k, getattr(sol, k)) for k in sol.fields if arrays or k not in _ARRAYS)
+    d["contact_size"] = list(sol.contact_size)
     return clean(d)
 
 
@@ -59,15 +46,5 @@ def physical_solution_dict(sol: Any, arrays: bool = True) -> Dict[str, Any]:
     d = solution_dict(sol.dimensionless, arrays=arrays)
     d["scene"] = sol.scene.to_dict()
     d["dimensionless_scene"] = sol.scene.to_scene().to_dict()
-    si: Dict[str, Any] = {
-        "force": sol.force,
-        "center": sol.center,
-        "delta": sol.delta,
-        "gamma": sol.gamma,
-        "contact_size": list(sol.contact_size),
-        "h": sol.h,
-    }
-    if arrays:
-        si.update(x=sol.x, y=sol.y, pressure=sol.pressure)
-    d["si"] = clean(si)
+    d["si"] = clean({k: getattr(sol, k) for k in sol.fields if arrays or k not in _ARRAYS})
     return clean(d)

@@ -6,26 +6,20 @@ from __future__ import annotations
 import dataclasses
 import json
 import math
-from typing import TYPE_CHECKING, Any, Dict, Optional, Tuple
+from typing import TYPE_CHECKING, Any, ClassVar, Dict, Optional, Tuple
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from . import _core
-from ._arrays import FloatOrArray, as_real, as_real_array
+from ._arrays import FloatOrArray, as_real, broadcast_call, serde_inf
 from ._errors import ToleranceError
 from ._punch import Punch
-from ._solver import Scene, Solution, solve
+from ._solver import Scene, Solution
 
 __all__ = ["PhysicalScene", "PhysicalSolution"]
 
 _LENGTHS_MAY_BE_INF = ("R1", "R2", "a")
-
-
-def _json_value(v: Any) -> Any:
-    if isinstance(v, float) and math.isinf(v) and v > 0:
-        return "inf"
-    return v
 
 
 @dataclasses.dataclass(frozen=True)
@@ -85,6 +79,9 @@ class PhysicalScene:
     alpha: float = math.pi / 2
     punch: Optional[Punch] = None
 
+    kind: ClassVar[str] = "physical"
+    units: ClassVar[str] = "SI"
+
     def __post_init__(self) -> None:
         if not isinstance(self.face, str):
             raise TypeError(f"face must be a str, got {type(self.face).__name__}")
@@ -99,8 +96,8 @@ class PhysicalScene:
             if v is None and f.name in ("delta", "P", "H", "R1", "R2"):
                 continue
             object.__setattr__(self, f.name, as_real(v, f.name))
-        d = {k: _json_value(v) for k, v in self.to_dict().items() if v is not None}
-        native = _core.PhysicalScene.from_json(json.dumps(d, allow_nan=True))
+        d = {k: v for k, v in self.to_dict().items() if v is not None}
+        native = _core.PhysicalScene.from_dict(d)
         object.__setattr__(self, "_native", native)
         object.__setattr__(self, "face", json.loads(native.to_json())["face"])
 
@@ -114,10 +111,7 @@ class PhysicalScene:
 
     def to_scene(self) -> Scene:
         """The dimensionless :class:`Scene` (spec section 4)."""
-        kwargs = self._native.scene_kwargs()
-        if "punch" in kwargs:
-            kwargs["punch"] = Punch.from_dict(json.loads(kwargs["punch"]))
-        return Scene(**kwargs)
+        return Scene.from_json(self._native.to_scene().to_rust_json())
 
     @classmethod
     def from_scene(cls, scene: Scene, G: float, b: float) -> "PhysicalScene":
@@ -174,8 +168,8 @@ class PhysicalScene:
         if d.get("punch") is not None:
             d["punch"] = Punch.from_dict(d["punch"])
         for k in _LENGTHS_MAY_BE_INF:
-            if d.get(k) in ("inf", "Infinity", "+inf"):
-                d[k] = math.inf
+            if d.get(k) is not None:
+                d[k] = serde_inf(d[k])
         return cls(**d)
 
     def solve(
@@ -190,20 +184,27 @@ class PhysicalScene:
         """Solve (see :func:`wedgecontact.solve`) and convert the result to SI units
         (also ``best`` of a ``ToleranceError``)."""
         try:
-            sol = solve(
-                self.to_scene(),
-                tol=tol,
-                h=h,
-                method=method,
-                max_iter=max_iter,
-                kernel_tol=kernel_tol,
-                domain=domain,
+            sol = self.to_scene().solve(
+                tol=tol, h=h, method=method, max_iter=max_iter, kernel_tol=kernel_tol, domain=domain
             )
         except ToleranceError as e:
             if isinstance(e.best, Solution):
                 e.best = PhysicalSolution(self, e.best)
             raise
         return PhysicalSolution(self, sol)
+
+    @property
+    def force_control(self) -> bool:
+        """True when the force ``P`` is given (``delta`` is then an unknown)."""
+        return self.P is not None
+
+    def with_load(
+        self, *, delta: Optional[float] = None, force: Optional[float] = None
+    ) -> "PhysicalScene":
+        """A copy at indentation ``delta`` (m) or at force ``force`` (N, ``gamma = 0``)."""
+        if delta is not None:
+            return self.replace(delta=delta, P=None, H=None)
+        return self.replace(P=force, delta=None, gamma=0.0)
 
 
 class PhysicalSolution:
@@ -221,22 +222,37 @@ class PhysicalSolution:
     scene : the :class:`PhysicalScene`.
     """
 
+    force: float
+    center: float
+    delta: float
+    gamma: float
+    h: float
+    x: NDArray[np.float64]
+    y: NDArray[np.float64]
+    pressure: NDArray[np.float64]
+    contact_size: Tuple[float, float]
+    x_origin: float
+    half_space: bool
+    length_scale: float
+    pressure_scale: float
+
     def __init__(self, scene: PhysicalScene, sol: Solution) -> None:
-        si = scene._native.solution_to_si(sol._raw)
+        self._raw = scene._native.solution_to_si(sol._raw)
         self.scene = scene
         self.dimensionless = sol
-        self.force: float = si["force"]
-        self.center: float = si["center"]
-        self.delta: float = si["delta"]
-        self.gamma: float = si["gamma"]
-        self.h: float = si["h"]
-        self.x: NDArray[np.float64] = si["x"]
-        self.y: NDArray[np.float64] = si["y"]
-        self.pressure: NDArray[np.float64] = si["pressure"].reshape(sol.pressure.shape)
         self.contact: NDArray[np.bool_] = sol.contact
-        self.contact_size: Tuple[float, float] = tuple(si["contact_size"])
-        for arr in (self.x, self.y, self.pressure):
-            arr.flags.writeable = False
+        d = self._raw.to_dict()
+        #: The SI field names (the Rust ``PhysicalSolution``'s serde keys).
+        self.fields: Tuple[str, ...] = tuple(d)
+        for name, value in d.items():
+            if name in ("x", "y", "pressure"):
+                value = np.asarray(value, dtype=np.float64)
+                if name == "pressure":
+                    value = value.reshape(sol.pressure.shape)
+                value.flags.writeable = False
+            elif name == "contact_size":
+                value = tuple(value)
+            setattr(self, name, value)
 
     method = property(lambda self: self.dimensionless.method, doc="As in Solution.")
     iterations = property(lambda self: self.dimensionless.iterations, doc="As in Solution.")
@@ -250,16 +266,11 @@ class PhysicalSolution:
     @property
     def edge(self) -> float:
         """Position of the wedge edge on the ``x`` axis (0, or -inf for the half-space)."""
-        return -math.inf if math.isinf(self.scene.a) else 0.0
+        return float(self._raw.edge)
 
     def pressure_at(self, x: ArrayLike, y: ArrayLike) -> FloatOrArray:
         """Pressure (Pa) at ``(x, y)`` in metres (``x`` as for :attr:`x`); numpy broadcasting."""
-        xs = as_real_array(x, "x")
-        ys = as_real_array(y, "y")
-        x0 = 0.0 if math.isinf(self.scene.a) else self.scene.a
-        b = self.scene.b
-        q = self.dimensionless.pressure_at((xs - x0) / b, ys / b)
-        return q * (2 * math.pi * self.scene.theta)
+        return broadcast_call(self._raw.pressure_at, (("x", x), ("y", y)))
 
     def to_dict(self, arrays: bool = True) -> Dict[str, Any]:
         """Plain data: the SI fields and the dimensionless solution (see ``Solution.to_dict``)."""

@@ -39,10 +39,10 @@ def plot_solution(sol: Any, path: Optional[str] = None, figsize: Any = (11, 4.8)
     h = sol.h
     if physical:
         xl, yl, ql = "x (m from the edge)", "y (m, along the edge)", "q (Pa)"
-        if math.isinf(sol.scene.a):
+        if sol.half_space:
             xl = "x (m from the punch axis)"
-        x_axis = 0.0 if math.isinf(sol.scene.a) else sol.scene.a
-        edge: Optional[float] = None if math.isinf(sol.scene.a) else 0.0
+        x_axis = sol.x_origin
+        edge: Optional[float] = None if sol.half_space else sol.edge
         title = f"P = {sol.force:.4g} N, H = {sol.center:.4g} m"
     else:
         xl, yl, ql = "x", "y (along the edge)", "q"

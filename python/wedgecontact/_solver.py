@@ -5,16 +5,17 @@ from __future__ import annotations
 import dataclasses
 import json
 import math
-from typing import Any, Dict, List, Optional, Tuple
+from typing import Any, ClassVar, Dict, List, Optional, Tuple
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from . import _core
-from ._arrays import FloatOrArray, as_real, broadcast_call
+from ._arrays import FloatOrArray, as_real, broadcast_call, serde_inf
 from ._errors import ToleranceError
 from ._kernel import Wedge
 from ._punch import Punch
+from ._scene import SceneLike
 
 __all__ = ["Scene", "Solution", "solve", "table1"]
 
@@ -27,6 +28,7 @@ _FACES = {
     "free": "free",
 }
 _REAL_FIELDS = ("alpha", "nu", "lam", "eps", "a0", "b0", "compliance", "beta", "delta", "gamma")
+_LOAD_FIELDS = ("delta", "gamma", "force", "center")
 
 
 @dataclasses.dataclass(frozen=True)
@@ -108,22 +110,22 @@ class Scene:
         object.__setattr__(self, "_native_scene", self._build_native())
 
     def _build_native(self) -> Any:
-        return _core.Scene(
-            face=self.face,
-            alpha=self.alpha,
-            nu=self.nu,
-            lam=self.lam,
-            eps=self.eps,
-            a0=self.a0,
-            b0=self.b0,
-            compliance=self.compliance,
-            beta=self.beta,
-            delta=self.delta,
-            gamma=self.gamma,
-            force=self.force,
-            center=self.center,
-            punch=None if self.punch is None else self.punch.to_json(),
-        )
+        return _core.Scene.from_dict(self._rust_form())
+
+    def _rust_form(self) -> Dict[str, Any]:
+        """The Rust crate's serde form (``load`` tagged by its kind) as Python objects."""
+        d = self.to_dict()
+        for name in _LOAD_FIELDS:
+            del d[name]
+        if self.force is None and self.center is not None:
+            raise ValueError(
+                "invalid center: it is the point of application of a given force; pass force too"
+            )
+        if self.force is None:
+            d["load"] = {"displacement": {"delta": self.delta, "gamma": self.gamma}}
+        else:
+            d["load"] = {"force": {"force": self.force, "center": self.center}}
+        return d
 
     @property
     def problem(self) -> str:
@@ -138,6 +140,42 @@ class Scene:
     def wedge(self) -> Wedge:
         """The elastic wedge of this scene (``alpha, nu, face``)."""
         return Wedge(self.alpha, self.nu, self.face)
+
+    kind: ClassVar[str] = "dimensionless"
+    units: ClassVar[str] = "dimensionless"
+
+    def solve(
+        self,
+        tol: float = 1e-4,
+        h: Optional[float] = None,
+        method: str = "auto",
+        max_iter: Optional[int] = None,
+        kernel_tol: Optional[float] = None,
+        domain: str = "auto",
+    ) -> "Solution":
+        """Solve (see :func:`wedgecontact.solve`)."""
+        tol, h, method, domain = _check_options(tol, h, method, domain)
+        if max_iter is not None and (isinstance(max_iter, bool) or not isinstance(max_iter, int)):
+            raise TypeError(f"max_iter must be an int, got {type(max_iter).__name__}")
+        if max_iter is not None and max_iter < 1:
+            raise ValueError(f"invalid max_iter = {max_iter}: must be >= 1")
+        if kernel_tol is not None:
+            kernel_tol = as_real(kernel_tol, "kernel_tol")
+        native = object.__getattribute__(self, "_native_scene")
+        try:
+            raw = _core.solve(native, tol, h, method, max_iter, kernel_tol, domain)
+        except ToleranceError as e:
+            if isinstance(e.best, Solution) and e.best.scene is None:
+                e.best.scene = self
+            raise
+        return Solution(raw, self)
+
+    def with_load(self, *, delta: Optional[float] = None, force: Optional[float] = None) -> "Scene":
+        """A copy at indentation ``delta`` (displacement control) or at ``force``
+        (force control, keeping ``center``)."""
+        if delta is not None:
+            return self.replace(delta=delta, force=None, center=None)
+        return self.replace(force=force)
 
     def replace(self, **changes: Any) -> "Scene":
         """A copy with some fields changed (validated again)."""
@@ -154,19 +192,16 @@ class Scene:
         return d
 
     def to_json(self) -> str:
-        """Strict JSON of the fields; ``lam = inf`` is written as the string ``"inf"``."""
-        d = self.to_dict()
-        if math.isinf(d["lam"]):
-            d["lam"] = "inf"
-        return json.dumps(d, allow_nan=False)
+        """The Rust crate's serde JSON (``{"face": ..., "load": {"displacement":
+        {"delta": ..., "gamma": ...}}}``; ``lam = inf`` as ``"inf"``)."""
+        return str(object.__getattribute__(self, "_native_scene").to_rust_json())
 
     @classmethod
     def from_json(cls, s: str) -> "Scene":
         """Inverse of :meth:`to_json` (missing fields take their defaults).
 
-        Also reads the Rust crate's serde form
-        (``{"face": ..., "load": {"displacement": {"delta": ..., "gamma": ...}}}``
-        or ``{"load": {"force": {"force": ..., "center": ...}}}``).
+        Also reads the flat form of :meth:`to_dict` (``delta``, ``gamma``,
+        ``force``, ``center`` at the top level).
         """
         try:
             d = json.loads(s)
@@ -186,8 +221,8 @@ class Scene:
                 raise ValueError(f"invalid scene JSON: unknown load {kind!r}")
         elif load is not None:
             raise ValueError("invalid scene JSON: load must be an object with one key")
-        if d.get("lam") in ("inf", "Infinity", None) and "lam" in d:
-            d["lam"] = math.inf
+        if "lam" in d:
+            d["lam"] = serde_inf(d["lam"])
         names = {f.name for f in dataclasses.fields(cls)}
         unknown = sorted(set(d) - names)
         if unknown:
@@ -198,7 +233,9 @@ class Scene:
 
 
 class Solution:
-    """A converged contact solution (from :func:`solve`).
+    """A converged contact solution (from :func:`solve`): the fields of the Rust
+    ``Solution`` (its serde form), with numpy arrays; a field Rust adds later
+    appears here as it comes.
 
     Attributes
     ----------
@@ -227,63 +264,39 @@ class Solution:
     no_contact : bool, True when the punch does not touch.
     """
 
-    __slots__ = (
-        "_raw",
-        "force",
-        "center",
-        "delta",
-        "gamma",
-        "h",
-        "rectangle",
-        "x",
-        "y",
-        "pressure",
-        "contact",
-        "iterations",
-        "residuals",
-        "method",
-        "attempts",
-        "error_estimate",
-        "estimate_rule",
-        "estimate_order",
-        "force_value",
-        "levels",
-        "kernel_tol",
-        "residual_tol",
-        "timings",
-        "no_contact",
-        "scene",
-    )
+    force: float
+    force_value: str
+    center: float
+    delta: float
+    gamma: float
+    h: float
+    rectangle: Tuple[float, float, float, float]
+    x: NDArray[np.float64]
+    y: NDArray[np.float64]
+    pressure: NDArray[np.float64]
+    contact: NDArray[np.bool_]
+    iterations: int
+    residuals: NDArray[np.float64]
+    method: str
+    attempts: List[str]
+    error_estimate: float
+    estimate_rule: str
+    estimate_order: float
+    levels: List[Tuple[float, float]]
+    kernel_tol: float
+    residual_tol: float
+    timings: Dict[str, float]
+    no_contact: bool
 
     def __init__(self, raw: Any, scene: Optional[Scene] = None) -> None:
         self._raw = raw
         self.scene: Optional[Scene] = scene
-        self.force: float = raw.force
-        self.center: float = raw.center
-        self.delta: float = raw.delta
-        self.gamma: float = raw.gamma
-        self.h: float = raw.h
-        self.rectangle: Tuple[float, float, float, float] = tuple(raw.rectangle)
-        self.x: NDArray[np.float64] = raw.x
-        self.y: NDArray[np.float64] = raw.y
-        shape = (self.y.size, self.x.size)
-        self.pressure: NDArray[np.float64] = raw.pressure.reshape(shape)
-        self.contact: NDArray[np.bool_] = raw.contact.reshape(shape)
-        self.iterations: int = raw.iterations
-        self.residuals: NDArray[np.float64] = raw.residuals
-        self.method: str = raw.method
-        self.attempts: List[str] = list(raw.attempts)
-        self.error_estimate: float = raw.error_estimate
-        self.estimate_rule: str = raw.estimate_rule
-        self.estimate_order: float = raw.estimate_order
-        self.force_value: str = raw.force_value
-        self.levels: List[Tuple[float, float]] = list(raw.levels)
-        self.kernel_tol: float = raw.kernel_tol
-        self.residual_tol: float = raw.residual_tol
-        self.timings: Dict[str, float] = dict(raw.timings)
-        self.no_contact: bool = raw.no_contact
-        for a in (self.x, self.y, self.pressure, self.contact, self.residuals):
-            a.flags.writeable = False
+        d = raw.to_dict()
+        #: The field names, in the Rust order (the serde form's keys).
+        self.fields: Tuple[str, ...] = tuple(d)
+        shape = (len(d["y"]), len(d["x"]))
+        for name, value in d.items():
+            setattr(self, name, _from_serde(name, value, shape))
 
     def pressure_at(self, x: ArrayLike, y: ArrayLike) -> FloatOrArray:
         """Pressure at ``(x, y)``: exact at nodes, bilinear between, 0 outside the rectangle.
@@ -319,6 +332,26 @@ class Solution:
         )
 
 
+def _from_serde(name: str, value: Any, shape: Tuple[int, int]) -> Any:
+    """A field of the Rust ``Solution``'s serde form as the Python attribute:
+    read-only numpy arrays (``pressure`` and ``contact`` as 2-D grids), the
+    rectangle as ``(x_lo, x_hi, y_lo, y_hi)``, tuples for pairs."""
+    if name in ("x", "y", "residuals", "pressure"):
+        arr = np.asarray(value, dtype=np.float64)
+    elif name == "contact":
+        arr = np.asarray(value, dtype=np.bool_)
+    elif name == "rectangle":
+        return (value["x_lo"], value["x_hi"], -value["y_half"], value["y_half"])
+    elif name == "levels":
+        return [tuple(level) for level in value]
+    else:
+        return value
+    if name in ("pressure", "contact"):
+        arr = arr.reshape(shape)
+    arr.flags.writeable = False
+    return arr
+
+
 def _check_options(tol: Any, h: Any, method: Any, domain: Any = "auto") -> tuple:
     tol = as_real(tol, "tol")
     if h is not None:
@@ -331,15 +364,16 @@ def _check_options(tol: Any, h: Any, method: Any, domain: Any = "auto") -> tuple
 
 
 def solve(
-    scene: Scene,
+    scene: SceneLike,
     tol: float = 1e-4,
     h: Optional[float] = None,
     method: str = "auto",
     max_iter: Optional[int] = None,
     kernel_tol: Optional[float] = None,
     domain: str = "auto",
-) -> Solution:
-    """Solve the contact problem of ``scene``.
+) -> Any:
+    """Solve the contact problem of ``scene``: a :class:`Scene` gives a
+    :class:`Solution`, a :class:`PhysicalScene` a :class:`PhysicalSolution`.
 
     Parameters
     ----------
@@ -381,29 +415,13 @@ def solve(
     KeyboardInterrupt
         Ctrl-C while solving (the solver is stopped).
     """
-    from ._physical import PhysicalScene  # circular at import time
-
-    if isinstance(scene, PhysicalScene):
-        return scene.solve(
-            tol=tol, h=h, method=method, max_iter=max_iter, kernel_tol=kernel_tol, domain=domain
+    if not isinstance(scene, SceneLike):
+        raise TypeError(
+            f"scene must be a wedgecontact.Scene or PhysicalScene, got {type(scene).__name__}"
         )
-    if not isinstance(scene, Scene):
-        raise TypeError(f"scene must be a wedgecontact.Scene, got {type(scene).__name__}")
-    tol, h, method, domain = _check_options(tol, h, method, domain)
-    if max_iter is not None and (isinstance(max_iter, bool) or not isinstance(max_iter, int)):
-        raise TypeError(f"max_iter must be an int, got {type(max_iter).__name__}")
-    if max_iter is not None and max_iter < 1:
-        raise ValueError(f"invalid max_iter = {max_iter}: must be >= 1")
-    if kernel_tol is not None:
-        kernel_tol = as_real(kernel_tol, "kernel_tol")
-    native = object.__getattribute__(scene, "_native_scene")
-    try:
-        raw = _core.solve(native, tol, h, method, max_iter, kernel_tol, domain)
-    except ToleranceError as e:
-        if e.best is not None and not isinstance(e.best, Solution):
-            e.best = Solution(e.best, scene)
-        raise
-    return Solution(raw, scene)
+    return scene.solve(
+        tol=tol, h=h, method=method, max_iter=max_iter, kernel_tol=kernel_tol, domain=domain
+    )
 
 
 def table1(

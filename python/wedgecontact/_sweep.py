@@ -7,9 +7,10 @@ import csv
 import json
 import time
 from concurrent.futures import Executor, as_completed
-from typing import Any, Dict, Iterable, List, Optional, Union, cast
+from typing import Any, Dict, Iterable, List, Optional, Union
 
 from ._io import clean
+from ._scene import SceneLike
 
 __all__ = ["sweep", "SweepResults"]
 
@@ -89,57 +90,33 @@ class SweepResults(list):
 
 
 def _scene_payload(scene: Any) -> tuple:
-    from ._physical import PhysicalScene
-    from ._solver import Scene
-
-    if isinstance(scene, PhysicalScene):
-        return ("physical", scene.to_json())
-    if isinstance(scene, Scene):
-        return ("dimensionless", scene.to_json())
-    raise TypeError(f"scenes must hold Scene or PhysicalScene objects, got {type(scene).__name__}")
+    if not isinstance(scene, SceneLike):
+        raise TypeError(
+            f"scenes must hold Scene or PhysicalScene objects, got {type(scene).__name__}"
+        )
+    return (scene.kind, scene.to_json())
 
 
 def _run(index: int, kind: str, scene_json: str, solve_kwargs: Dict[str, Any]) -> Dict[str, Any]:
     """Solve one scene (in a worker: only plain data goes in and out)."""
     from ._physical import PhysicalScene
-    from ._solver import Scene, solve
+    from ._solver import Scene
 
-    scene: Any = (
-        PhysicalScene.from_json(scene_json) if kind == "physical" else Scene.from_json(scene_json)
-    )
+    kinds: Dict[str, Any] = {Scene.kind: Scene, PhysicalScene.kind: PhysicalScene}
+    scene: Any = kinds[kind].from_json(scene_json)
     row: Dict[str, Any] = dict.fromkeys(_RESULT_KEYS)
     row.update(index=index, kind=kind, scene=scene.to_dict())
     t0 = time.perf_counter()
     try:
-        sol = solve(scene, **solve_kwargs)
+        sol = scene.solve(**solve_kwargs)
     except KeyboardInterrupt:
         raise
     except Exception as exc:  # a failed scene is a row, not a failed sweep
         row.update(error=f"{type(exc).__name__}: {exc}", seconds=time.perf_counter() - t0)
         return clean(row)
-    d = cast(Any, sol).dimensionless if kind == "physical" else sol
-    row.update(
-        force=d.force,
-        center=d.center,
-        delta=d.delta,
-        gamma=d.gamma,
-        contact_size=list(d.contact_size),
-        h=d.h,
-        rectangle=list(d.rectangle),
-        method=d.method,
-        iterations=d.iterations,
-        error_estimate=d.error_estimate,
-        no_contact=d.no_contact,
-        seconds=time.perf_counter() - t0,
-    )
-    if kind == "physical":
-        row["si"] = dict(
-            force=sol.force,
-            center=sol.center,
-            delta=sol.delta,
-            contact_size=list(sol.contact_size),
-            h=sol.h,
-        )
+    d = sol.to_dict(arrays=False)
+    row.update((k, d[k]) for k in _RESULT_KEYS if k in d and k not in ("scene", "si"))
+    row.update(seconds=time.perf_counter() - t0, si=d.get("si"))
     return clean(row)
 
 

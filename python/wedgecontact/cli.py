@@ -15,7 +15,7 @@ import math
 import sys
 from typing import Any, Dict, List, Optional, Sequence, Union
 
-from . import __version__, _core
+from . import __version__
 from ._kernel import Wedge, bessel_k_imag
 
 
@@ -68,9 +68,6 @@ def _clean(v: Any) -> Any:
 
 
 def _table1(args: argparse.Namespace) -> int:
-    if not hasattr(_core, "table1"):
-        print("solver not yet available", file=sys.stderr)
-        return 1
     from ._solver import table1
 
     rows = table1(tol=args.tol, h=args.h, method=args.method, domain=args.domain)

@@ -29,3 +29,16 @@ pub fn same_len(lens: &[(&str, usize)]) -> PyResult<()> {
     }
     Ok(())
 }
+
+/// A Rust value as Python objects through its serde form (structs as dicts,
+/// unit enum variants as their serde names, `Vec`s as lists, NaN kept), so a
+/// new serde field reaches Python without binding code.
+pub fn to_py<'py, T: serde::Serialize>(py: Python<'py>, value: &T) -> PyResult<Bound<'py, PyAny>> {
+    pythonize::pythonize(py, value).map_err(PyErr::from)
+}
+
+/// A Rust value from Python objects in its serde form, or a ValueError
+/// `invalid {what}: ...` naming the bad or unknown field.
+pub fn from_py<T: serde::de::DeserializeOwned>(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<T> {
+    pythonize::depythonize(obj).map_err(|e| PyValueError::new_err(format!("invalid {what}: {e}")))
+}

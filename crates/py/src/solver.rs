@@ -11,12 +11,11 @@ use pyo3::exceptions::{PyKeyboardInterrupt, PyRuntimeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 use wedgecontact_solver::{
-    solve, table1, Domain, Load, Method, Par, Scene, Solution, SolveOptions, SolverError,
+    solve, table1, Domain, Method, Par, Scene, Solution, SolveOptions, SolverError,
 };
 
-use crate::convert::{same_len, slice, to_numpy};
+use crate::convert::{from_py, same_len, slice, to_numpy, to_py};
 use crate::errors::{convergence_err, domain_err, kernel_err, no_panic, panic_err, tolerance_err};
-use crate::wedge::parse_face;
 
 /// How often the calling thread wakes to check for Ctrl-C while a solve runs.
 const POLL: Duration = Duration::from_millis(50);
@@ -54,13 +53,19 @@ pub fn solver_err(py: Python<'_>, e: SolverError) -> PyErr {
                 "use `best` (estimated error {:.2e}) or a tol above that estimate ({reason})",
                 best.error_estimate
             );
-            match Py::new(
-                py,
-                PySolution {
-                    inner: (**best).clone(),
-                },
-            ) {
-                Ok(obj) => tolerance_err(py, message, tol, obj.into_any(), hint),
+            // `best` as the typed Python `Solution` (its scene is set by the caller).
+            let wrap = || -> PyResult<Py<PyAny>> {
+                let raw = Py::new(
+                    py,
+                    PySolution {
+                        inner: (**best).clone(),
+                    },
+                )?;
+                let cls = py.import("wedgecontact._solver")?.getattr("Solution")?;
+                Ok(cls.call1((raw,))?.unbind())
+            };
+            match wrap() {
+                Ok(obj) => tolerance_err(py, message, tol, obj, hint),
                 Err(err) => err,
             }
         }
@@ -162,60 +167,34 @@ pub struct PyScene {
     pub(crate) inner: Scene,
 }
 
-#[pymethods]
 impl PyScene {
-    #[new]
-    #[pyo3(signature = (*, face, alpha, nu, lam, eps, a0, b0, compliance, beta, delta, gamma, force = None, center = None, punch = None))]
-    #[allow(clippy::too_many_arguments)]
-    fn new(
-        py: Python<'_>,
-        face: &str,
-        alpha: f64,
-        nu: f64,
-        lam: f64,
-        eps: f64,
-        a0: f64,
-        b0: f64,
-        compliance: f64,
-        beta: f64,
-        delta: f64,
-        gamma: f64,
-        force: Option<f64>,
-        center: Option<f64>,
-        punch: Option<&str>,
-    ) -> PyResult<Self> {
-        let face = parse_face(face)?;
-        let punch = punch
-            .map(serde_json::from_str)
-            .transpose()
-            .map_err(|e| PyValueError::new_err(format!("invalid punch: {e}")))?;
-        let load = match (force, center) {
-            (Some(force), center) => Load::Force { force, center },
-            (None, None) => Load::Displacement { delta, gamma },
-            (None, Some(_)) => return Err(PyValueError::new_err(
-                "invalid center: it is the point of application of a given force; pass force too",
-            )),
-        };
-        let inner = Scene {
-            face,
-            alpha,
-            nu,
-            lam,
-            eps,
-            a0,
-            b0,
-            compliance,
-            beta,
-            load,
-            punch,
-        };
+    /// Validate (GIL released, panics caught) and wrap.
+    pub(crate) fn validated(py: Python<'_>, inner: Scene) -> PyResult<Self> {
         py.detach(|| no_panic(|| inner.validate()))
             .map_err(panic_err)?
             .map_err(|e| solver_err(py, e))?;
         Ok(PyScene { inner })
     }
+}
 
-    /// The Rust crate's JSON form of the scene (serde).
+#[pymethods]
+impl PyScene {
+    /// From the Rust crate's serde form as Python objects (`{"face": ...,
+    /// "load": {"displacement": {...}}}`), validated.
+    #[staticmethod]
+    fn from_dict(py: Python<'_>, d: &Bound<'_, PyAny>) -> PyResult<Self> {
+        Self::validated(py, from_py(d, "scene")?)
+    }
+
+    /// From the Rust crate's serde JSON, validated.
+    #[staticmethod]
+    fn from_json(py: Python<'_>, s: &str) -> PyResult<Self> {
+        let inner = serde_json::from_str(s)
+            .map_err(|e| PyValueError::new_err(format!("invalid scene JSON: {e}")))?;
+        Self::validated(py, inner)
+    }
+
+    /// The Rust crate's JSON form of the scene (serde; `lam = inf` as `"inf"`).
     fn to_rust_json(&self) -> PyResult<String> {
         serde_json::to_string(&self.inner).map_err(|e| PyValueError::new_err(e.to_string()))
     }
@@ -233,105 +212,9 @@ pub struct PySolution {
 
 #[pymethods]
 impl PySolution {
-    #[getter]
-    fn force(&self) -> f64 {
-        self.inner.force
-    }
-    #[getter]
-    fn center(&self) -> f64 {
-        self.inner.center
-    }
-    #[getter]
-    fn delta(&self) -> f64 {
-        self.inner.delta
-    }
-    #[getter]
-    fn gamma(&self) -> f64 {
-        self.inner.gamma
-    }
-    #[getter]
-    fn h(&self) -> f64 {
-        self.inner.h
-    }
-    /// `(x_lo, x_hi, y_lo, y_hi)` of the computational rectangle.
-    #[getter]
-    fn rectangle(&self) -> (f64, f64, f64, f64) {
-        let r = self.inner.rectangle;
-        (r.x_lo, r.x_hi, -r.y_half, r.y_half)
-    }
-    #[getter]
-    fn x<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
-        to_numpy(py, self.inner.x.clone())
-    }
-    #[getter]
-    fn y<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
-        to_numpy(py, self.inner.y.clone())
-    }
-    /// Nodal pressure, flat, index `j * len(x) + i`.
-    #[getter]
-    fn pressure<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
-        to_numpy(py, self.inner.pressure.clone())
-    }
-    /// Contact flags, flat, same layout as `pressure`.
-    #[getter]
-    fn contact<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<bool>> {
-        PyArray1::from_slice(py, &self.inner.contact)
-    }
-    #[getter]
-    fn iterations(&self) -> usize {
-        self.inner.iterations
-    }
-    #[getter]
-    fn residuals<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
-        to_numpy(py, self.inner.residuals.clone())
-    }
-    #[getter]
-    fn method(&self) -> String {
-        self.inner.method.clone()
-    }
-    #[getter]
-    fn attempts(&self) -> Vec<String> {
-        self.inner.attempts.clone()
-    }
-    #[getter]
-    fn error_estimate(&self) -> f64 {
-        self.inner.error_estimate
-    }
-    /// `"fitted"`, `"clipped"`, `"preasymptotic"`, `"oscillating"`,
-    /// `"one_difference"`, `"unchanged"` or `"unavailable"`.
-    #[getter]
-    fn estimate_rule(&self) -> String {
-        serde_name(serde_json::to_value(self.inner.estimate_rule))
-    }
-    #[getter]
-    fn estimate_order(&self) -> f64 {
-        self.inner.estimate_order
-    }
-    /// `"finest_grid"`.
-    #[getter]
-    fn force_value(&self) -> String {
-        serde_name(serde_json::to_value(self.inner.force_value))
-    }
-    /// `(h, P)` (or `(h, delta)` under force control) per grid, coarse to fine.
-    #[getter]
-    fn levels(&self) -> Vec<(f64, f64)> {
-        self.inner.levels.clone()
-    }
-    #[getter]
-    fn kernel_tol(&self) -> f64 {
-        self.inner.kernel_tol
-    }
-    #[getter]
-    fn residual_tol(&self) -> f64 {
-        self.inner.residual_tol
-    }
-    #[getter]
-    fn timings<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
-        timings_dict(py, &self.inner)
-    }
-    #[getter]
-    fn no_contact(&self) -> bool {
-        self.inner.no_contact
+    /// Every field of the Rust `Solution` in its serde form (a dict).
+    fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        to_py(py, &self.inner)
     }
 
     /// Pressure at `(x[k], y[k])` over equal-length arrays (exact at nodes,
@@ -342,44 +225,35 @@ impl PySolution {
         x: PyReadonlyArray1<'py, f64>,
         y: PyReadonlyArray1<'py, f64>,
     ) -> PyResult<Bound<'py, PyArray1<f64>>> {
-        let (xs, ys) = (slice(&x, "x")?, slice(&y, "y")?);
-        same_len(&[("x", xs.len()), ("y", ys.len())])?;
-        if let Some(v) = xs.iter().chain(ys).find(|v| v.is_nan()) {
-            return Err(PyValueError::new_err(format!(
-                "invalid point coordinate = {v}: must not be NaN"
-            )));
-        }
-        let sol = &self.inner;
-        let out = py
-            .detach(|| {
-                no_panic(|| {
-                    xs.iter()
-                        .zip(ys)
-                        .map(|(&a, &b)| sol.pressure_at(a, b))
-                        .collect::<Vec<f64>>()
-                })
+        points(py, &x, &y, |a, b| self.inner.pressure_at(a, b))
+    }
+}
+
+/// `f(x[k], y[k])` over equal-length arrays, NaN coordinates refused (GIL released).
+pub(crate) fn points<'py>(
+    py: Python<'py>,
+    x: &PyReadonlyArray1<'py, f64>,
+    y: &PyReadonlyArray1<'py, f64>,
+    f: impl Fn(f64, f64) -> f64 + Sync,
+) -> PyResult<Bound<'py, PyArray1<f64>>> {
+    let (xs, ys) = (slice(x, "x")?, slice(y, "y")?);
+    same_len(&[("x", xs.len()), ("y", ys.len())])?;
+    if let Some(v) = xs.iter().chain(ys).find(|v| v.is_nan()) {
+        return Err(PyValueError::new_err(format!(
+            "invalid point coordinate = {v}: must not be NaN"
+        )));
+    }
+    let out = py
+        .detach(|| {
+            no_panic(|| {
+                xs.iter()
+                    .zip(ys)
+                    .map(|(&a, &b)| f(a, b))
+                    .collect::<Vec<f64>>()
             })
-            .map_err(panic_err)?;
-        Ok(to_numpy(py, out))
-    }
-}
-
-/// The serde name of a unit enum variant (`"finest_grid"`, `"fitted"`, ...)
-/// from its `serde_json::to_value`.
-fn serde_name(v: serde_json::Result<serde_json::Value>) -> String {
-    match v {
-        Ok(serde_json::Value::String(s)) => s,
-        _ => String::new(),
-    }
-}
-
-fn timings_dict<'py>(py: Python<'py>, s: &Solution) -> PyResult<Bound<'py, PyDict>> {
-    let d = PyDict::new(py);
-    d.set_item("kernel", s.timings.kernel)?;
-    d.set_item("assembly", s.timings.assembly)?;
-    d.set_item("iteration", s.timings.iteration)?;
-    d.set_item("total", s.timings.total)?;
-    Ok(d)
+        })
+        .map_err(panic_err)?;
+    Ok(to_numpy(py, out))
 }
 
 /// Solve `scene`; releases the GIL, and Ctrl-C raises KeyboardInterrupt.
@@ -456,7 +330,7 @@ pub fn py_table1<'py>(
                 d.set_item("error_estimate", r.solution.error_estimate)?;
                 d.set_item("method", r.solution.method.clone())?;
                 d.set_item("iterations", r.solution.iterations)?;
-                d.set_item("timings", timings_dict(py, &r.solution)?)?;
+                d.set_item("timings", to_py(py, &r.solution.timings)?)?;
                 d.set_item("error", py.None())?;
             }
             Err(e) => {

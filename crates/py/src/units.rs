@@ -2,14 +2,13 @@
 //! the same JSON as the Rust crate's serde form), its dimensionless scene,
 //! and a solution in SI units. Conversions only.
 
+use numpy::{PyArray1, PyReadonlyArray1};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
-use pyo3::types::PyDict;
-use wedgecontact_solver::units::{contact_size, PhysicalScene};
-use wedgecontact_solver::Load;
+use wedgecontact_solver::units::{contact_size, PhysicalScene, PhysicalSolution};
 
-use crate::convert::to_numpy;
-use crate::solver::{solver_err, PyScene, PySolution};
+use crate::convert::{from_py, to_py};
+use crate::solver::{points, solver_err, PyScene, PySolution};
 
 /// A validated scene in SI units (native part of `wedgecontact.PhysicalScene`).
 #[pyclass(name = "PhysicalScene", module = "wedgecontact._core", frozen)]
@@ -19,15 +18,20 @@ pub struct PyPhysicalScene {
 
 #[pymethods]
 impl PyPhysicalScene {
-    /// Parse the serde JSON (keys `G, nu, R1, R2, a, A, beta, b, c, delta, P,
-    /// gamma, H, face, alpha, punch`) and validate; ValueError names a bad key.
+    /// From the serde form as Python objects (keys `G, nu, R1, R2, a, A,
+    /// beta, b, c, delta, P, gamma, H, face, alpha, punch`), validated;
+    /// ValueError names a bad key.
+    #[staticmethod]
+    fn from_dict(py: Python<'_>, d: &Bound<'_, PyAny>) -> PyResult<Self> {
+        Self::validated(py, from_py(d, "physical scene")?)
+    }
+
+    /// From the serde JSON (infinite lengths as `"inf"`), validated.
     #[staticmethod]
     fn from_json(py: Python<'_>, s: &str) -> PyResult<Self> {
-        let inner: PhysicalScene = serde_json::from_str(s)
+        let inner = serde_json::from_str(s)
             .map_err(|e| PyValueError::new_err(format!("invalid physical scene: {e}")))?;
-        inner.validate().map_err(|e| solver_err(py, e))?;
-        inner.to_scene().map_err(|e| solver_err(py, e))?;
-        Ok(PyPhysicalScene { inner })
+        Self::validated(py, inner)
     }
 
     /// The physical scene of `scene` for shear modulus `G` (Pa) and length scale `b` (m).
@@ -49,61 +53,62 @@ impl PyPhysicalScene {
         self.inner.theta()
     }
 
-    /// The dimensionless scene as keyword arguments of `wedgecontact.Scene`.
-    fn scene_kwargs<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
-        let s = self.inner.to_scene().map_err(|e| solver_err(py, e))?;
-        let d = PyDict::new(py);
-        d.set_item("face", s.face.to_string())?;
-        d.set_item("alpha", s.alpha)?;
-        d.set_item("nu", s.nu)?;
-        d.set_item("lam", s.lam)?;
-        d.set_item("eps", s.eps)?;
-        d.set_item("a0", s.a0)?;
-        d.set_item("b0", s.b0)?;
-        d.set_item("compliance", s.compliance)?;
-        d.set_item("beta", s.beta)?;
-        if let Some(p) = &s.punch {
-            let json =
-                serde_json::to_string(p).map_err(|e| PyValueError::new_err(e.to_string()))?;
-            d.set_item("punch", json)?;
-        }
-        match s.load {
-            Load::Displacement { delta, gamma } => {
-                d.set_item("delta", delta)?;
-                d.set_item("gamma", gamma)?;
-            }
-            Load::Force { force, center } => {
-                d.set_item("force", force)?;
-                d.set_item("center", center)?;
-            }
-        }
-        Ok(d)
+    /// The dimensionless scene (spec section 4).
+    fn to_scene(&self, py: Python<'_>) -> PyResult<PyScene> {
+        let inner = self.inner.to_scene().map_err(|e| solver_err(py, e))?;
+        Ok(PyScene { inner })
     }
 
-    /// A solution of this scene's dimensionless scene in SI units: a dict of
-    /// force (N), center (m), delta (m), gamma, h (m), x, y (m), pressure (Pa,
-    /// flat, index `j * len(x) + i`), contact_size (m, m).
-    fn solution_to_si<'py>(
-        &self,
-        py: Python<'py>,
-        sol: &PySolution,
-    ) -> PyResult<Bound<'py, PyDict>> {
-        let si = self.inner.solution_to_si(&sol.inner);
-        let d = PyDict::new(py);
-        d.set_item("force", si.force)?;
-        d.set_item("center", si.center)?;
-        d.set_item("delta", si.delta)?;
-        d.set_item("gamma", si.gamma)?;
-        d.set_item("h", si.h)?;
-        d.set_item("x", to_numpy(py, si.x))?;
-        d.set_item("y", to_numpy(py, si.y))?;
-        d.set_item("pressure", to_numpy(py, si.pressure))?;
-        d.set_item("contact_size", (si.contact_size[0], si.contact_size[1]))?;
-        Ok(d)
+    /// A solution of this scene's dimensionless scene in SI units.
+    fn solution_to_si(&self, sol: &PySolution) -> PyPhysicalSolution {
+        PyPhysicalSolution {
+            inner: self.inner.solution_to_si(&sol.inner),
+        }
     }
 
     fn __repr__(&self) -> String {
         format!("{:?}", self.inner)
+    }
+}
+
+impl PyPhysicalScene {
+    fn validated(py: Python<'_>, inner: PhysicalScene) -> PyResult<Self> {
+        inner.validate().map_err(|e| solver_err(py, e))?;
+        inner.to_scene().map_err(|e| solver_err(py, e))?;
+        Ok(PyPhysicalScene { inner })
+    }
+}
+
+/// A solution in SI units (native part of `wedgecontact.PhysicalSolution`).
+#[pyclass(name = "PhysicalSolution", module = "wedgecontact._core", frozen)]
+pub struct PyPhysicalSolution {
+    inner: PhysicalSolution,
+}
+
+#[pymethods]
+impl PyPhysicalSolution {
+    /// The SI fields in their serde form (a dict; the dimensionless solution
+    /// is left out: Python keeps it as a `Solution`).
+    fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        let d = to_py(py, &self.inner)?;
+        d.del_item("dimensionless")?;
+        Ok(d)
+    }
+
+    /// Position of the wedge's edge on `x`, m: 0, or `-inf` for the half-space.
+    #[getter]
+    fn edge(&self) -> f64 {
+        self.inner.edge()
+    }
+
+    /// Pressure (Pa) at `(x[k], y[k])` in metres (`x` as the solution's).
+    fn pressure_at<'py>(
+        &self,
+        py: Python<'py>,
+        x: PyReadonlyArray1<'py, f64>,
+        y: PyReadonlyArray1<'py, f64>,
+    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        points(py, &x, &y, |a, b| self.inner.pressure_at(a, b))
     }
 }
 
@@ -117,6 +122,7 @@ pub fn py_contact_size(sol: &PySolution) -> (f64, f64) {
 /// Add this module's names to `_core`.
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<PyPhysicalScene>()?;
+    m.add_class::<PyPhysicalSolution>()?;
     m.add_function(wrap_pyfunction!(py_contact_size, m)?)?;
     Ok(())
 }

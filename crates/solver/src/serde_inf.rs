@@ -46,9 +46,7 @@ pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<f64, D::Error> {
     match NumOrStr::deserialize(d)? {
         NumOrStr::Num(v) => Ok(v),
         NumOrStr::Null(()) => Ok(f64::INFINITY),
-        NumOrStr::Str(s) if matches!(s.as_str(), "inf" | "Infinity" | "+inf") => {
-            Ok(f64::INFINITY)
-        }
+        NumOrStr::Str(s) if matches!(s.as_str(), "inf" | "Infinity" | "+inf") => Ok(f64::INFINITY),
         NumOrStr::Str(s) => Err(de::Error::custom(format!(
             "expected a number or \"inf\", got {s:?}"
         ))),

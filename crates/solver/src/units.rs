@@ -137,8 +137,51 @@ pub struct PhysicalSolution {
     pub pressure: Vec<f64>,
     /// Semi-axes of the contact set along `x` and `y`, m.
     pub contact_size: [f64; 2],
+    /// Where the dimensionless `x = 0` (the punch axis) lies on `x`, m: `a`,
+    /// or 0 for the half-space (whose `x` is measured from the punch axis).
+    pub x_origin: f64,
+    /// True for the half-space (`a = inf`).
+    pub half_space: bool,
+    /// The length scale `b`, m.
+    pub length_scale: f64,
+    /// The pressure scale `2 pi theta`, Pa.
+    pub pressure_scale: f64,
     /// The dimensionless solution.
     pub dimensionless: Solution,
+}
+
+impl PhysicalSolution {
+    /// Pressure, Pa, at `(x, y)` in metres (`x` as [`PhysicalSolution::x`]):
+    /// the dimensionless [`Solution::pressure_at`] at `((x - x_origin)/b, y/b)`.
+    ///
+    /// ```
+    /// use wedgecontact_solver::units::PhysicalScene;
+    /// use wedgecontact_solver::SolveOptions;
+    /// let json = r#"{"G": 8e10, "R1": 0.008, "R2": 0.05, "a": 0.005, "b": 0.005,
+    ///                "c": 0.0025, "delta": 2.5e-4}"#;
+    /// let ps: PhysicalScene = serde_json::from_str(json).unwrap();
+    /// let sol = ps.solve(&SolveOptions { h: Some(0.125), ..Default::default() }).unwrap();
+    /// let k = sol.x.len() * (sol.y.len() / 2) + sol.x.len() / 2; // a node
+    /// let (x, y) = (sol.x[sol.x.len() / 2], sol.y[sol.y.len() / 2]);
+    /// assert!((sol.pressure_at(x, y) - sol.pressure[k]).abs() <= 1e-12 * sol.pressure[k]);
+    /// assert_eq!(sol.edge(), 0.0);
+    /// ```
+    pub fn pressure_at(&self, x: f64, y: f64) -> f64 {
+        let b = self.length_scale;
+        self.pressure_scale
+            * self
+                .dimensionless
+                .pressure_at((x - self.x_origin) / b, y / b)
+    }
+
+    /// Position of the wedge's edge on the `x` axis, m: 0, or `-inf` for the half-space.
+    pub fn edge(&self) -> f64 {
+        if self.half_space {
+            f64::NEG_INFINITY
+        } else {
+            0.0
+        }
+    }
 }
 
 /// Semi-axes of the contact set along `x` and `y` (dimensionless): half the
@@ -377,6 +420,10 @@ impl PhysicalScene {
             y: sol.y.iter().map(|&y| b * y).collect(),
             pressure: sol.pressure.iter().map(|&p| p * q).collect(),
             contact_size: [sx * b, sy * b],
+            x_origin: x0,
+            half_space: self.a == f64::INFINITY,
+            length_scale: b,
+            pressure_scale: q,
             dimensionless: sol.clone(),
         }
     }

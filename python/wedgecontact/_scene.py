@@ -1,0 +1,44 @@
+"""What ``solve``, ``curve``, ``sweep`` and the CLI need of a scene: the protocol
+that :class:`Scene` (dimensionless) and :class:`PhysicalScene` (SI units) share."""
+
+from __future__ import annotations
+
+from typing import Any, ClassVar, Dict, Optional, Protocol, runtime_checkable
+
+__all__ = ["SceneLike"]
+
+
+@runtime_checkable
+class SceneLike(Protocol):
+    """A contact scene in some units."""
+
+    #: ``"dimensionless"`` or ``"physical"``: how :func:`sweep` rows name it.
+    kind: ClassVar[str]
+    #: ``"dimensionless"`` or ``"SI"``: the units of its solutions.
+    units: ClassVar[str]
+
+    @property
+    def force_control(self) -> bool:
+        """True when the force is given (the indentation is then an unknown)."""
+
+    def solve(
+        self,
+        tol: float = 1e-4,
+        h: Optional[float] = None,
+        method: str = "auto",
+        max_iter: Optional[int] = None,
+        kernel_tol: Optional[float] = None,
+        domain: str = "auto",
+    ) -> Any:
+        """The solution, in the scene's units (see :func:`wedgecontact.solve`)."""
+
+    def with_load(
+        self, *, delta: Optional[float] = None, force: Optional[float] = None
+    ) -> SceneLike:
+        """A copy under displacement control at ``delta`` or force control at ``force``."""
+
+    def to_json(self) -> str:
+        """The Rust crate's serde JSON of the scene."""
+
+    def to_dict(self) -> Dict[str, Any]:
+        """The fields as a dict."""

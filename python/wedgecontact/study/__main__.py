@@ -1,0 +1,7 @@
+"""``python -m wedgecontact.study``."""
+
+import sys
+
+from . import main
+
+sys.exit(main())
