@@ -17,6 +17,8 @@
 //! assert!((ks - 0.5).abs() < 1e-9);
 //! ```
 
+#![warn(missing_docs)]
+
 pub mod bessel;
 pub mod error;
 pub mod par;

@@ -26,6 +26,7 @@
 //! assert!(*sol.residuals.last().unwrap() <= 1e-10);
 //! ```
 
+#![warn(missing_docs)]
 // Index loops mirror the formulas (node p, line i, frequency f).
 #![allow(clippy::needless_range_loop)]
 

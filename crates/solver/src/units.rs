@@ -439,6 +439,7 @@ impl PhysicalScene {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use approx::{assert_abs_diff_eq, assert_relative_eq};
 
     fn sample() -> PhysicalScene {
         PhysicalScene {
@@ -466,14 +467,14 @@ mod tests {
         // theta = 7e9 / 0.75 = 9.333e9; 2 pi theta = 5.864306286700948e10
         let s = sample().to_scene().unwrap();
         let two_pi_theta = 2.0 * PI * 7.0e9 / 0.75;
-        assert!((two_pi_theta - 5.864306286700948e10).abs() < 1e-3);
+        assert_abs_diff_eq!(two_pi_theta, 5.864306286700948e10, epsilon = 1e-3);
         assert_eq!(s.face, Face::Clamped);
         assert_eq!(s.alpha, 1.2);
-        assert!((s.lam - 1.5).abs() < 1e-15);
-        assert!((s.eps - 0.5).abs() < 1e-15);
-        assert!((s.a0 - 0.25).abs() < 1e-15); // 0.02 / 0.08
-        assert!((s.b0 - 0.1).abs() < 1e-15); // 0.02 / 0.2
-                                             // A* = 2e-6 * sqrt(5.8643062867e10) / 0.02 = 24.2163297936
+        assert_abs_diff_eq!(s.lam, 1.5, epsilon = 1e-15);
+        assert_abs_diff_eq!(s.eps, 0.5, epsilon = 1e-15);
+        assert_abs_diff_eq!(s.a0, 0.25, epsilon = 1e-15); // 0.02 / 0.08
+        assert_abs_diff_eq!(s.b0, 0.1, epsilon = 1e-15); // 0.02 / 0.2
+                                                         // A* = 2e-6 * sqrt(5.8643062867e10) / 0.02 = 24.2163297936
         assert!(
             (s.compliance - 24.216329793552).abs() < 1e-9,
             "{}",
@@ -481,7 +482,7 @@ mod tests {
         );
         match s.load {
             Load::Displacement { delta, gamma } => {
-                assert!((delta - 0.005).abs() < 1e-15);
+                assert_abs_diff_eq!(delta, 0.005, epsilon = 1e-15);
                 assert_eq!(gamma, 0.001);
             }
             _ => panic!(),
@@ -496,7 +497,7 @@ mod tests {
                 // P* = 1000 / (5.8643e10 * 4e-4) = 4.263148e-5
                 assert!((force - 1000.0 / (two_pi_theta * 4e-4)).abs() < 1e-18);
                 assert!((force - 4.26307e-5).abs() < 1e-9, "{force}");
-                assert!((center.unwrap() - 1.55).abs() < 1e-14);
+                assert_abs_diff_eq!(center.unwrap(), 1.55, epsilon = 1e-14);
             }
             _ => panic!(),
         }
@@ -517,14 +518,19 @@ mod tests {
         }] {
             let scene = ps.to_scene().unwrap();
             let back = PhysicalScene::from_scene(&scene, ps.shear_modulus, ps.b).unwrap();
-            let rel = |x: f64, y: f64| if x == y { 0.0 } else { ((x - y) / y).abs() };
-            let (r1, r2) = (back.r1.unwrap(), back.r2.unwrap());
-            assert!(rel(r1, ps.r1.unwrap()) < 1e-14 && rel(r2, ps.r2.unwrap()) < 1e-14);
-            assert!(rel(back.a, ps.a) < 1e-14 && rel(back.c, ps.c) < 1e-14);
-            assert!(rel(back.coating, ps.coating) < 1e-14);
-            assert!(rel(back.delta.unwrap_or(1.0), ps.delta.unwrap_or(1.0)) < 1e-14);
-            assert!(rel(back.force.unwrap_or(1.0), ps.force.unwrap_or(1.0)) < 1e-14);
-            assert!(rel(back.center.unwrap_or(1.0), ps.center.unwrap_or(1.0)) < 1e-13);
+            // (infinite radii and `a` compare equal: relative_eq treats inf == inf)
+            let close = |x: Option<f64>, y: Option<f64>, tol: f64| {
+                assert_eq!(x.is_some(), y.is_some());
+                assert_relative_eq!(x.unwrap_or(1.0), y.unwrap_or(1.0), max_relative = tol);
+            };
+            close(back.r1, ps.r1, 1e-14);
+            close(back.r2, ps.r2, 1e-14);
+            assert_relative_eq!(back.a, ps.a, max_relative = 1e-14);
+            assert_relative_eq!(back.c, ps.c, max_relative = 1e-14);
+            assert_relative_eq!(back.coating, ps.coating, max_relative = 1e-14);
+            close(back.delta, ps.delta, 1e-14);
+            close(back.force, ps.force, 1e-14);
+            close(back.center, ps.center, 1e-13);
             assert_eq!(back.to_scene().unwrap().face, scene.face);
             // serde round trip, with "inf" for the infinite lengths
             let json = serde_json::to_string(&ps).unwrap();
@@ -581,15 +587,15 @@ mod tests {
         let si = ps.solve(&opts).unwrap();
         let d = &si.dimensionless;
         let q = ps.pressure_scale();
-        assert!((si.force - d.force * q * 4e-4).abs() <= 1e-12 * si.force);
-        assert!((si.delta - 1e-4).abs() < 1e-18);
-        assert!((si.center - d.center * 0.02).abs() < 1e-18);
+        assert_relative_eq!(si.force, d.force * q * 4e-4, max_relative = 1e-12);
+        assert_abs_diff_eq!(si.delta, 1e-4, epsilon = 1e-18);
+        assert_abs_diff_eq!(si.center, d.center * 0.02, epsilon = 1e-18);
         // r = a + b x, z = b y on the rectangle solved on
-        assert!((si.x[0] - (0.03 + 0.02 * d.x[0])).abs() < 1e-15);
-        assert!((si.y[0] - 0.02 * d.y[0]).abs() < 1e-15);
+        assert_abs_diff_eq!(si.x[0], 0.03 + 0.02 * d.x[0], epsilon = 1e-15);
+        assert_abs_diff_eq!(si.y[0], 0.02 * d.y[0], epsilon = 1e-15);
         let [sx, sy] = contact_size(d);
         assert!(sx > 0.0 && sx <= d.x[d.x.len() - 1] + d.h / 2.0);
-        assert!((si.contact_size[1] - sy * 0.02).abs() < 1e-15);
+        assert_abs_diff_eq!(si.contact_size[1], sy * 0.02, epsilon = 1e-15);
         assert_eq!(si.pressure.len(), d.pressure.len());
     }
 }
