@@ -348,3 +348,25 @@ def test_half_space_scene_round_trips_through_rust_serde():
     assert wc.Scene.from_json(text) == s
     with pytest.raises(ValueError, match="far"):
         wc._core.Scene.from_json(text.replace('"inf"', '"far"'))
+
+
+def test_enums_cross_as_enums_and_names_still_work():
+    assert wc.Scene(face=wc.Face.CLAMPED) == wc.Scene(face="clamped") == wc.Scene(face="B")
+    assert wc.Wedge(1.2, face=wc.Face.FREE).face == "free"
+    assert wc.PhysicalScene(G=1e9, a=0.03, b=0.02, c=0.01, R1=0.04, R2=0.1, delta=1e-4,
+                            face=wc.Face.CLAMPED).face == "clamped"  # fmt: skip
+    scene = wc.Scene(compliance=0.5)
+    by_enum = wc.solve(scene, h=0.25, method=wc.Method.PICARD, domain=wc.Domain.FIXED)
+    by_name = wc.solve(scene, h=0.25, method="picard", domain="fixed")
+    assert by_enum.force == by_name.force and by_enum.method == "picard"
+    assert str(wc.Method.NEWTON) == wc.Method.NEWTON.value == "newton"
+    assert (
+        wc._core.solve(scene._native_scene, 1e-4, 0.25, wc.Method.PICARD).to_dict()["method"]
+        == "picard"
+    )
+    with pytest.raises(TypeError, match=r"wedgecontact\.Method"):
+        wc.solve(scene, h=0.25, method=1)
+    with pytest.raises(ValueError, match="invalid method"):
+        wc.solve(scene, h=0.25, method="secant")
+    with pytest.raises(TypeError, match=r"wedgecontact\.Face"):
+        wc._core.Wedge(1.2, 0.3, 7)

@@ -33,6 +33,10 @@ from ._punch import Punch
 from ._solver import Scene, Solution, solve, table1
 from ._sweep import SweepResults, sweep
 
+Face = _core.Face
+Method = _core.Method
+Domain = _core.Domain
+
 __version__: str = _core.__version__
 #: Smallest supported aperture (radians) of the sliding and clamped faces.
 ALPHA_MIN: float = _core.ALPHA_MIN
@@ -40,6 +44,9 @@ ALPHA_MIN: float = _core.ALPHA_MIN
 FREE_ALPHA_MIN: float = _core.FREE_ALPHA_MIN
 
 __all__ = [
+    "Face",
+    "Method",
+    "Domain",
     "__version__",
     "ALPHA_MIN",
     "FREE_ALPHA_MIN",

@@ -12,7 +12,13 @@ from typing import Any, Callable, Tuple, Union
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from . import _core
+
 FloatOrArray = Union[float, NDArray[np.float64]]
+#: An enum argument: the enum or its name.
+FaceArg = Union[str, _core.Face]
+MethodArg = Union[str, _core.Method]
+DomainArg = Union[str, _core.Domain]
 
 _REAL_KINDS = "biuf"
 
@@ -42,6 +48,18 @@ def as_real(value: Any, name: str) -> float:
     if np.iscomplexobj(value):
         raise TypeError(f"{name} must be a real number, got {type(value).__name__}")
     return float(value)
+
+
+def enum_name(value: Any, name: str, enum: Any) -> str:
+    """The name of an enum argument (``wedgecontact.Face``, ``Method``, ``Domain``)
+    given as the enum or as a string; TypeError otherwise."""
+    if isinstance(value, enum):
+        return str(value.value)
+    if not isinstance(value, str):
+        raise TypeError(
+            f"{name} must be a str or a wedgecontact.{enum.__name__}, got {type(value).__name__}"
+        )
+    return value
 
 
 def serde_inf(value: Any) -> Any:

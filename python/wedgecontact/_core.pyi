@@ -4,7 +4,7 @@ The functions here take equal-length contiguous 1-D float64 arrays; the public
 wrappers in ``wedgecontact`` add numpy broadcasting and type checks.
 """
 
-from typing import Any, Dict, List, Optional, Tuple, final
+from typing import Any, ClassVar, Dict, List, Optional, Tuple, Union, final
 
 import numpy as np
 from numpy.typing import NDArray
@@ -27,9 +27,42 @@ def bessel_k_imag_naive(nu: NDArray[np.float64], x: NDArray[np.float64]) -> NDAr
     """Naive-integral baseline (benchmarks only; inaccurate for x < nu)."""
 
 @final
+class Face:
+    SLIDING: ClassVar[Face]
+    CLAMPED: ClassVar[Face]
+    FREE: ClassVar[Face]
+    @property
+    def value(self) -> str: ...
+    def __eq__(self, value: object, /) -> bool: ...
+    def __hash__(self) -> int: ...
+
+@final
+class Method:
+    AUTO: ClassVar[Method]
+    PICARD: ClassVar[Method]
+    NEWTON: ClassVar[Method]
+    @property
+    def value(self) -> str: ...
+    def __eq__(self, value: object, /) -> bool: ...
+    def __hash__(self) -> int: ...
+
+@final
+class Domain:
+    AUTO: ClassVar[Domain]
+    FIXED: ClassVar[Domain]
+    @property
+    def value(self) -> str: ...
+    def __eq__(self, value: object, /) -> bool: ...
+    def __hash__(self) -> int: ...
+
+@final
 class Wedge:
     def __new__(
-        cls, alpha: float, nu: float = 0.3, face: str = "sliding", tol: Optional[float] = None
+        cls,
+        alpha: float,
+        nu: float = 0.3,
+        face: Union[Face, str, None] = None,
+        tol: Optional[float] = None,
     ) -> Wedge: ...
     @property
     def tol(self) -> float: ...
@@ -74,15 +107,18 @@ def solve(
     scene: Scene,
     tol: float = 1e-4,
     h: Optional[float] = None,
-    method: str = "auto",
+    method: Union[Method, str, None] = None,
     max_iter: Optional[int] = None,
     kernel_tol: Optional[float] = None,
-    domain: str = "auto",
+    domain: Union[Domain, str, None] = None,
 ) -> Solution:
     """Solve with the GIL released; Ctrl-C raises KeyboardInterrupt."""
 
 def table1(
-    tol: float = 1e-4, h: Optional[float] = None, method: str = "auto", domain: str = "auto"
+    tol: float = 1e-4,
+    h: Optional[float] = None,
+    method: Union[Method, str, None] = None,
+    domain: Union[Domain, str, None] = None,
 ) -> List[Dict[str, Any]]:
     """Table 1 of the paper, one dict per row."""
 

@@ -8,7 +8,15 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from . import _core
-from ._arrays import FloatOrArray, as_real, as_real_array, broadcast_call, outer_call
+from ._arrays import (
+    FaceArg,
+    FloatOrArray,
+    as_real,
+    as_real_array,
+    broadcast_call,
+    enum_name,
+    outer_call,
+)
 
 __all__ = ["bessel_k_imag", "Wedge"]
 
@@ -64,11 +72,10 @@ class Wedge:
         self,
         alpha: float = math.pi / 2,
         nu: float = 0.3,
-        face: str = "sliding",
+        face: FaceArg = "sliding",
         tol: "float | None" = None,
     ) -> None:
-        if not isinstance(face, str):
-            raise TypeError(f"face must be a str, got {type(face).__name__}")
+        face = enum_name(face, "face", _core.Face)
         args = (as_real(alpha, "alpha"), as_real(nu, "nu"), face)
         if tol is None:
             self._w = _core.Wedge(*args)

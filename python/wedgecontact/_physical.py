@@ -12,7 +12,15 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from . import _core
-from ._arrays import FloatOrArray, as_real, broadcast_call, serde_inf
+from ._arrays import (
+    DomainArg,
+    FloatOrArray,
+    MethodArg,
+    as_real,
+    broadcast_call,
+    enum_name,
+    serde_inf,
+)
 from ._errors import ToleranceError
 from ._punch import Punch
 from ._solver import Scene, Solution
@@ -83,8 +91,7 @@ class PhysicalScene:
     units: ClassVar[str] = "SI"
 
     def __post_init__(self) -> None:
-        if not isinstance(self.face, str):
-            raise TypeError(f"face must be a str, got {type(self.face).__name__}")
+        object.__setattr__(self, "face", enum_name(self.face, "face", _core.Face))
         if self.punch is not None and not isinstance(self.punch, Punch):
             raise TypeError(
                 f"punch must be a wedgecontact.Punch or None, got {type(self.punch).__name__}"
@@ -176,10 +183,10 @@ class PhysicalScene:
         self,
         tol: float = 1e-4,
         h: Optional[float] = None,
-        method: str = "auto",
+        method: MethodArg = "auto",
         max_iter: Optional[int] = None,
         kernel_tol: Optional[float] = None,
-        domain: str = "auto",
+        domain: DomainArg = "auto",
     ) -> "PhysicalSolution":
         """Solve (see :func:`wedgecontact.solve`) and convert the result to SI units
         (also ``best`` of a ``ToleranceError``)."""

@@ -5,6 +5,8 @@ from __future__ import annotations
 
 from typing import Any, ClassVar, Dict, Optional, Protocol, runtime_checkable
 
+from ._arrays import DomainArg, MethodArg
+
 __all__ = ["SceneLike"]
 
 
@@ -25,10 +27,10 @@ class SceneLike(Protocol):
         self,
         tol: float = 1e-4,
         h: Optional[float] = None,
-        method: str = "auto",
+        method: MethodArg = "auto",
         max_iter: Optional[int] = None,
         kernel_tol: Optional[float] = None,
-        domain: str = "auto",
+        domain: DomainArg = "auto",
     ) -> Any:
         """The solution, in the scene's units (see :func:`wedgecontact.solve`)."""
 

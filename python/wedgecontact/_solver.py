@@ -11,7 +11,15 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from . import _core
-from ._arrays import FloatOrArray, as_real, broadcast_call, serde_inf
+from ._arrays import (
+    DomainArg,
+    FloatOrArray,
+    MethodArg,
+    as_real,
+    broadcast_call,
+    enum_name,
+    serde_inf,
+)
 from ._errors import ToleranceError
 from ._kernel import Wedge
 from ._punch import Punch
@@ -88,9 +96,8 @@ class Scene:
     punch: Optional[Punch] = None
 
     def __post_init__(self) -> None:
-        if not isinstance(self.face, str):
-            raise TypeError(f"face must be a str, got {type(self.face).__name__}")
-        canonical = _FACES.get(self.face.lower())
+        face = enum_name(self.face, "face", _core.Face)
+        canonical = _FACES.get(face.lower())
         if canonical is None:
             raise ValueError(
                 f'invalid face = {self.face!r}: must be one of "sliding" (or "A"), '
@@ -148,10 +155,10 @@ class Scene:
         self,
         tol: float = 1e-4,
         h: Optional[float] = None,
-        method: str = "auto",
+        method: MethodArg = "auto",
         max_iter: Optional[int] = None,
         kernel_tol: Optional[float] = None,
-        domain: str = "auto",
+        domain: DomainArg = "auto",
     ) -> "Solution":
         """Solve (see :func:`wedgecontact.solve`)."""
         tol, h, method, domain = _check_options(tol, h, method, domain)
@@ -356,10 +363,8 @@ def _check_options(tol: Any, h: Any, method: Any, domain: Any = "auto") -> tuple
     tol = as_real(tol, "tol")
     if h is not None:
         h = as_real(h, "h")
-    if not isinstance(method, str):
-        raise TypeError(f"method must be a str, got {type(method).__name__}")
-    if not isinstance(domain, str):
-        raise TypeError(f"domain must be a str, got {type(domain).__name__}")
+    method = enum_name(method, "method", _core.Method)
+    domain = enum_name(domain, "domain", _core.Domain)
     return tol, h, method, domain
 
 
@@ -367,10 +372,10 @@ def solve(
     scene: SceneLike,
     tol: float = 1e-4,
     h: Optional[float] = None,
-    method: str = "auto",
+    method: MethodArg = "auto",
     max_iter: Optional[int] = None,
     kernel_tol: Optional[float] = None,
-    domain: str = "auto",
+    domain: DomainArg = "auto",
 ) -> Any:
     """Solve the contact problem of ``scene``: a :class:`Scene` gives a
     :class:`Solution`, a :class:`PhysicalScene` a :class:`PhysicalSolution`.
@@ -425,7 +430,10 @@ def solve(
 
 
 def table1(
-    tol: float = 1e-4, h: Optional[float] = None, method: str = "auto", domain: str = "auto"
+    tol: float = 1e-4,
+    h: Optional[float] = None,
+    method: MethodArg = "auto",
+    domain: DomainArg = "auto",
 ) -> List[Dict[str, Any]]:
     """Table 1 of the paper, computed: one dict per row (problem, compliance,
     x, q, paper_q, force, paper_force, q_rel, force_rel, h, error_estimate,

@@ -10,11 +10,10 @@ use numpy::{PyArray1, PyReadonlyArray1};
 use pyo3::exceptions::{PyKeyboardInterrupt, PyRuntimeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
-use wedgecontact_solver::{
-    solve, table1, Domain, Method, Par, Scene, Solution, SolveOptions, SolverError,
-};
+use wedgecontact_solver::{solve, table1, Par, Scene, Solution, SolveOptions, SolverError};
 
 use crate::convert::{from_py, same_len, slice, to_numpy, to_py};
+use crate::enums::{domain_arg, method_arg};
 use crate::errors::{convergence_err, domain_err, kernel_err, no_panic, panic_err, tolerance_err};
 
 /// How often the calling thread wakes to check for Ctrl-C while a solve runs.
@@ -124,39 +123,23 @@ where
     }
 }
 
-fn parse_method(s: &str) -> PyResult<Method> {
-    s.parse::<Method>().map_err(|_| {
-        PyValueError::new_err(format!(
-            "invalid method = {s:?}: must be one of \"auto\", \"picard\", \"newton\""
-        ))
-    })
-}
-
-fn parse_domain(s: &str) -> PyResult<Domain> {
-    s.parse::<Domain>().map_err(|_| {
-        PyValueError::new_err(format!(
-            "invalid domain = {s:?}: must be one of \"auto\", \"fixed\""
-        ))
-    })
-}
-
 fn options(
     tol: f64,
     h: Option<f64>,
-    method: &str,
+    method: Option<&Bound<'_, PyAny>>,
     max_iter: Option<usize>,
     kernel_tol: Option<f64>,
-    domain: &str,
+    domain: Option<&Bound<'_, PyAny>>,
 ) -> PyResult<SolveOptions> {
     let defaults = SolveOptions::default();
     Ok(SolveOptions {
         tol,
         kernel_tol,
         h,
-        method: parse_method(method)?,
+        method: method.map_or(Ok(defaults.method), method_arg)?,
         max_iter: max_iter.unwrap_or(defaults.max_iter),
         par: Par::Rayon,
-        domain: parse_domain(domain)?,
+        domain: domain.map_or(Ok(defaults.domain), domain_arg)?,
         cancel: None,
     })
 }
@@ -258,17 +241,17 @@ pub(crate) fn points<'py>(
 
 /// Solve `scene`; releases the GIL, and Ctrl-C raises KeyboardInterrupt.
 #[pyfunction(name = "solve")]
-#[pyo3(signature = (scene, tol = 1e-4, h = None, method = "auto", max_iter = None, kernel_tol = None, domain = "auto"))]
+#[pyo3(signature = (scene, tol = 1e-4, h = None, method = None, max_iter = None, kernel_tol = None, domain = None))]
 #[allow(clippy::too_many_arguments)]
 pub fn py_solve(
     py: Python<'_>,
     scene: &PyScene,
     tol: f64,
     h: Option<f64>,
-    method: &str,
+    method: Option<&Bound<'_, PyAny>>,
     max_iter: Option<usize>,
     kernel_tol: Option<f64>,
-    domain: &str,
+    domain: Option<&Bound<'_, PyAny>>,
 ) -> PyResult<PySolution> {
     let opts = options(tol, h, method, max_iter, kernel_tol, domain)?;
     let scene = scene.inner.clone();
@@ -287,13 +270,13 @@ pub fn py_solve(
 
 /// Table 1 of the paper: one dict per row, ours beside the paper's.
 #[pyfunction(name = "table1")]
-#[pyo3(signature = (tol = 1e-4, h = None, method = "auto", domain = "auto"))]
+#[pyo3(signature = (tol = 1e-4, h = None, method = None, domain = None))]
 pub fn py_table1<'py>(
     py: Python<'py>,
     tol: f64,
     h: Option<f64>,
-    method: &str,
-    domain: &str,
+    method: Option<&Bound<'_, PyAny>>,
+    domain: Option<&Bound<'_, PyAny>>,
 ) -> PyResult<Bound<'py, PyList>> {
     let opts = options(tol, h, method, None, None, domain)?;
     let rows = run_cancellable(py, move |cancel| {

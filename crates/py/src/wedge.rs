@@ -1,22 +1,13 @@
 //! Binding of `wedgecontact_kernel::wedge::Wedge`.
 
 use numpy::{PyArray1, PyReadonlyArray1};
-use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use wedgecontact_kernel::wedge::{Face, Wedge, WedgeOptions};
 use wedgecontact_kernel::Par;
 
 use crate::convert::{same_len, slice, to_numpy};
+use crate::enums::face_arg;
 use crate::errors::run_detached;
-
-/// Parse a face name: sliding/clamped/free or A/B/C (any case).
-pub fn parse_face(s: &str) -> PyResult<Face> {
-    s.parse::<Face>().map_err(|_| {
-        PyValueError::new_err(format!(
-            "invalid face = {s:?}: must be one of \"sliding\" (or \"A\"), \"clamped\" (\"B\"), \"free\" (\"C\")"
-        ))
-    })
-}
 
 /// An elastic wedge (native part); the Python class `wedgecontact.Wedge` wraps it
 /// and adds numpy broadcasting.
@@ -28,9 +19,15 @@ pub struct PyWedge {
 #[pymethods]
 impl PyWedge {
     #[new]
-    #[pyo3(signature = (alpha, nu = 0.3, face = "sliding", tol = None))]
-    fn new(py: Python<'_>, alpha: f64, nu: f64, face: &str, tol: Option<f64>) -> PyResult<Self> {
-        let face = parse_face(face)?;
+    #[pyo3(signature = (alpha, nu = 0.3, face = None, tol = None))]
+    fn new(
+        py: Python<'_>,
+        alpha: f64,
+        nu: f64,
+        face: Option<&Bound<'_, PyAny>>,
+        tol: Option<f64>,
+    ) -> PyResult<Self> {
+        let face = face.map_or(Ok(Face::Sliding), face_arg)?;
         let options = WedgeOptions {
             tol: tol.unwrap_or(WedgeOptions::default().tol),
         };
