@@ -6,6 +6,7 @@ import os
 import signal
 import threading
 import time
+import typing
 
 import numpy as np
 import pytest
@@ -319,3 +320,53 @@ def test_gil_is_released_during_solve():
     t.join()
     assert len(gaps) > 5
     assert max(gaps) < 0.25
+
+
+def test_solution_fields_are_the_rust_serde_fields():
+    sol = wc.solve(wc.Scene(compliance=0.5), h=0.25)
+    rust = sol._raw.to_dict()
+    # one list in Rust (solution.rs), one typed list here; they must agree
+    assert sol.fields == tuple(rust)
+    assert set(typing.get_type_hints(wc.Solution)) == set(rust)
+    assert sol.pressure.shape == (len(rust["y"]), len(rust["x"]))
+    assert sol.pressure.ravel().tolist() == rust["pressure"]
+    r = rust["rectangle"]
+    assert sol.rectangle == (r["x_lo"], r["x_hi"], -r["y_half"], r["y_half"])
+    assert not sol.pressure.flags.writeable
+    d = sol.to_dict(arrays=False)
+    assert set(rust) - set(d) == {"x", "y", "pressure", "contact", "residuals"}
+    json.dumps(d, allow_nan=False)
+
+
+def test_half_space_scene_round_trips_through_rust_serde():
+    s = wc.Scene(lam=math.inf, force=0.002, center=0.1)
+    text = s.to_json()
+    d = json.loads(text)
+    assert d["lam"] == "inf" and d["load"] == {"force": {"force": 0.002, "center": 0.1}}
+    native = wc._core.Scene.from_json(text)  # Rust reads its own JSON back
+    assert native.to_rust_json() == text
+    assert wc.Scene.from_json(text) == s
+    with pytest.raises(ValueError, match="far"):
+        wc._core.Scene.from_json(text.replace('"inf"', '"far"'))
+
+
+def test_enums_cross_as_enums_and_names_still_work():
+    assert wc.Scene(face=wc.Face.CLAMPED) == wc.Scene(face="clamped") == wc.Scene(face="B")
+    assert wc.Wedge(1.2, face=wc.Face.FREE).face == "free"
+    assert wc.PhysicalScene(G=1e9, a=0.03, b=0.02, c=0.01, R1=0.04, R2=0.1, delta=1e-4,
+                            face=wc.Face.CLAMPED).face == "clamped"  # fmt: skip
+    scene = wc.Scene(compliance=0.5)
+    by_enum = wc.solve(scene, h=0.25, method=wc.Method.PICARD, domain=wc.Domain.FIXED)
+    by_name = wc.solve(scene, h=0.25, method="picard", domain="fixed")
+    assert by_enum.force == by_name.force and by_enum.method == "picard"
+    assert str(wc.Method.NEWTON) == wc.Method.NEWTON.value == "newton"
+    assert (
+        wc._core.solve(scene._native_scene, 1e-4, 0.25, wc.Method.PICARD).to_dict()["method"]
+        == "picard"
+    )
+    with pytest.raises(TypeError, match=r"wedgecontact\.Method"):
+        wc.solve(scene, h=0.25, method=1)
+    with pytest.raises(ValueError, match="invalid method"):
+        wc.solve(scene, h=0.25, method="secant")
+    with pytest.raises(TypeError, match=r"wedgecontact\.Face"):
+        wc._core.Wedge(1.2, 0.3, 7)

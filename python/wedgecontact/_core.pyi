@@ -4,7 +4,7 @@ The functions here take equal-length contiguous 1-D float64 arrays; the public
 wrappers in ``wedgecontact`` add numpy broadcasting and type checks.
 """
 
-from typing import Any, Dict, List, Optional, Tuple, final
+from typing import Any, ClassVar, Dict, List, Optional, Tuple, Union, final
 
 import numpy as np
 from numpy.typing import NDArray
@@ -27,9 +27,42 @@ def bessel_k_imag_naive(nu: NDArray[np.float64], x: NDArray[np.float64]) -> NDAr
     """Naive-integral baseline (benchmarks only; inaccurate for x < nu)."""
 
 @final
+class Face:
+    SLIDING: ClassVar[Face]
+    CLAMPED: ClassVar[Face]
+    FREE: ClassVar[Face]
+    @property
+    def value(self) -> str: ...
+    def __eq__(self, value: object, /) -> bool: ...
+    def __hash__(self) -> int: ...
+
+@final
+class Method:
+    AUTO: ClassVar[Method]
+    PICARD: ClassVar[Method]
+    NEWTON: ClassVar[Method]
+    @property
+    def value(self) -> str: ...
+    def __eq__(self, value: object, /) -> bool: ...
+    def __hash__(self) -> int: ...
+
+@final
+class Domain:
+    AUTO: ClassVar[Domain]
+    FIXED: ClassVar[Domain]
+    @property
+    def value(self) -> str: ...
+    def __eq__(self, value: object, /) -> bool: ...
+    def __hash__(self) -> int: ...
+
+@final
 class Wedge:
     def __new__(
-        cls, alpha: float, nu: float = 0.3, face: str = "sliding", tol: Optional[float] = None
+        cls,
+        alpha: float,
+        nu: float = 0.3,
+        face: Union[Face, str, None] = None,
+        tol: Optional[float] = None,
     ) -> Wedge: ...
     @property
     def tol(self) -> float: ...
@@ -55,76 +88,17 @@ class Wedge:
 class Scene:
     """A validated scene (raises ValueError naming a bad parameter)."""
 
-    def __new__(
-        cls,
-        *,
-        face: str,
-        alpha: float,
-        nu: float,
-        lam: float,
-        eps: float,
-        a0: float,
-        b0: float,
-        compliance: float,
-        beta: float,
-        delta: float,
-        gamma: float,
-        force: Optional[float] = None,
-        center: Optional[float] = None,
-        punch: Optional[str] = None,
-    ) -> Scene:
-        """``punch``: the serde JSON of a ``Profile`` (``Punch.to_json()``)."""
+    @staticmethod
+    def from_dict(d: Dict[str, Any]) -> Scene:
+        """From the Rust serde form (``load`` tagged by its kind) as Python objects."""
+    @staticmethod
+    def from_json(s: str) -> Scene: ...
     def to_rust_json(self) -> str: ...
 
 @final
 class Solution:
-    @property
-    def force(self) -> float: ...
-    @property
-    def center(self) -> float: ...
-    @property
-    def delta(self) -> float: ...
-    @property
-    def gamma(self) -> float: ...
-    @property
-    def h(self) -> float: ...
-    @property
-    def rectangle(self) -> Tuple[float, float, float, float]: ...
-    @property
-    def x(self) -> NDArray[np.float64]: ...
-    @property
-    def y(self) -> NDArray[np.float64]: ...
-    @property
-    def pressure(self) -> NDArray[np.float64]:
-        """Flat, index j * len(x) + i."""
-    @property
-    def contact(self) -> NDArray[np.bool_]: ...
-    @property
-    def iterations(self) -> int: ...
-    @property
-    def residuals(self) -> NDArray[np.float64]: ...
-    @property
-    def method(self) -> str: ...
-    @property
-    def attempts(self) -> List[str]: ...
-    @property
-    def error_estimate(self) -> float: ...
-    @property
-    def estimate_rule(self) -> str: ...
-    @property
-    def estimate_order(self) -> float: ...
-    @property
-    def force_value(self) -> str: ...
-    @property
-    def levels(self) -> List[Tuple[float, float]]: ...
-    @property
-    def kernel_tol(self) -> float: ...
-    @property
-    def residual_tol(self) -> float: ...
-    @property
-    def timings(self) -> Dict[str, float]: ...
-    @property
-    def no_contact(self) -> bool: ...
+    def to_dict(self) -> Dict[str, Any]:
+        """Every field of the Rust ``Solution`` in its serde form."""
     def pressure_at(
         self, x: NDArray[np.float64], y: NDArray[np.float64]
     ) -> NDArray[np.float64]: ...
@@ -133,32 +107,46 @@ def solve(
     scene: Scene,
     tol: float = 1e-4,
     h: Optional[float] = None,
-    method: str = "auto",
+    method: Union[Method, str, None] = None,
     max_iter: Optional[int] = None,
     kernel_tol: Optional[float] = None,
-    domain: str = "auto",
+    domain: Union[Domain, str, None] = None,
 ) -> Solution:
     """Solve with the GIL released; Ctrl-C raises KeyboardInterrupt."""
 
 def table1(
-    tol: float = 1e-4, h: Optional[float] = None, method: str = "auto", domain: str = "auto"
+    tol: float = 1e-4,
+    h: Optional[float] = None,
+    method: Union[Method, str, None] = None,
+    domain: Union[Domain, str, None] = None,
 ) -> List[Dict[str, Any]]:
     """Table 1 of the paper, one dict per row."""
 
 @final
 class PhysicalScene:
-    """A validated scene in SI units (serde JSON keys G, nu, R1, R2, a, A, beta, b, c, delta, P, gamma, H)."""
+    """A validated scene in SI units (serde keys G, nu, R1, R2, a, A, beta, b, c, delta, P, gamma, H)."""
 
     @staticmethod
-    def from_json(s: str) -> "PhysicalScene": ...
+    def from_dict(d: Dict[str, Any]) -> PhysicalScene: ...
     @staticmethod
-    def from_scene(scene: Scene, g: float, b: float) -> "PhysicalScene": ...
+    def from_json(s: str) -> PhysicalScene: ...
+    @staticmethod
+    def from_scene(scene: Scene, g: float, b: float) -> PhysicalScene: ...
     def to_json(self) -> str: ...
     @property
     def theta(self) -> float: ...
-    def scene_kwargs(self) -> Dict[str, Any]:
-        """Keyword arguments of ``Scene``; ``punch`` (if any) as its serde JSON."""
-    def solution_to_si(self, sol: Solution) -> Dict[str, Any]: ...
+    def to_scene(self) -> Scene: ...
+    def solution_to_si(self, sol: Solution) -> PhysicalSolution: ...
+
+@final
+class PhysicalSolution:
+    def to_dict(self) -> Dict[str, Any]:
+        """The SI fields of the Rust ``PhysicalSolution`` in their serde form."""
+    @property
+    def edge(self) -> float: ...
+    def pressure_at(
+        self, x: NDArray[np.float64], y: NDArray[np.float64]
+    ) -> NDArray[np.float64]: ...
 
 def contact_size(sol: Solution) -> Tuple[float, float]:
     """Semi-axes of the contact set along x and y (dimensionless)."""

@@ -26,6 +26,7 @@
 //! assert!(*sol.residuals.last().unwrap() <= 1e-10);
 //! ```
 
+#![warn(missing_docs)]
 // Index loops mirror the formulas (node p, line i, frequency f).
 #![allow(clippy::needless_range_loop)]
 
@@ -42,6 +43,7 @@ pub mod punch;
 pub mod refine;
 pub mod rim;
 pub mod scene;
+pub mod serde_inf;
 pub mod solution;
 pub mod table1;
 pub mod units;
