@@ -18,6 +18,9 @@ curve, sweep
     A force-indentation curve; many scenes on any concurrent.futures executor.
 fit_coating, CoatingFit, IdentifiabilityError
     The coating ``(A, beta)`` identified from a measured force-indentation curve.
+kernel_cache, MEMORY_BUDGET, operator_bytes
+    The process's cache of wedges and ``K_*`` tables (``clear()``, ``limit``),
+    the memory budget of one solve and the operator's byte estimate.
 
 The numerics are in Rust (crates ``wedgecontact-kernel`` and
 ``wedgecontact-solver``); ``wedgecontact._core`` is the PyO3 binding.
@@ -38,11 +41,21 @@ __version__: str = _core.__version__
 ALPHA_MIN: float = _core.ALPHA_MIN
 #: Smallest supported aperture (radians) of the free face.
 FREE_ALPHA_MIN: float = _core.FREE_ALPHA_MIN
+#: Bytes one solve may use (its operator plus the kernel cache).
+MEMORY_BUDGET: int = _core.MEMORY_BUDGET
+#: The process's cache of wedges and K_* tables, shared by every solve:
+#: ``kernel_cache.clear()``, ``kernel_cache.limit = bytes``, ``kernel_cache.nbytes``.
+kernel_cache: _core.KernelCache = _core.kernel_cache
+#: The operator's memory estimate on ``nx x ny`` nodes (bytes).
+operator_bytes = _core.operator_bytes
 
 __all__ = [
     "__version__",
     "ALPHA_MIN",
     "FREE_ALPHA_MIN",
+    "MEMORY_BUDGET",
+    "kernel_cache",
+    "operator_bytes",
     "bessel_k_imag",
     "Wedge",
     "ConvergenceError",

@@ -14,6 +14,25 @@ BESSEL_NU_MAX: float  # domain of bessel_k_imag: |nu| <= BESSEL_NU_MAX
 BESSEL_X_MAX: float  # and 0 < x <= BESSEL_X_MAX
 ALPHA_MIN: float
 FREE_ALPHA_MIN: float
+MEMORY_BUDGET: int  # bytes one solve may use: operator plus kernel cache
+
+def operator_bytes(nx: int, ny: int) -> int:
+    """The operator's memory estimate on nx x ny nodes (bytes)."""
+
+@final
+class KernelCache:
+    """Wedges and K_* tables kept between solves, bounded in bytes."""
+
+    def clear(self) -> None: ...
+    @property
+    def nbytes(self) -> int: ...
+    @property
+    def limit(self) -> int: ...
+    @limit.setter
+    def limit(self, limit: int) -> None: ...
+    def __len__(self) -> int: ...
+
+kernel_cache: KernelCache
 
 def bessel_k_imag(
     nu: NDArray[np.float64], x: NDArray[np.float64], scaled: bool = False

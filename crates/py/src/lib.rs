@@ -3,6 +3,7 @@
 //! (`wedgecontact._core`) and adds numpy broadcasting.
 
 mod bessel;
+mod cache;
 mod convert;
 mod errors;
 mod fit;
@@ -28,6 +29,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(solver::py_solve, m)?)?;
     m.add_function(wrap_pyfunction!(solver::py_table1, m)?)?;
     units::register(m)?;
+    cache::register(m)?;
     fit::register(m)?;
     Ok(())
 }

@@ -153,6 +153,7 @@ fn options(
         par: Par::Rayon,
         domain: parse_domain(domain)?,
         cancel: None,
+        cache: crate::cache::DEFAULT.clone(),
     })
 }
 

@@ -272,7 +272,7 @@ pub fn solve_grid(
     warm: Option<Warm>,
 ) -> Result<GridSolution> {
     let mask = base_mask(scene, grid)?;
-    let op = Operator::with_kernel_tol(scene, grid, opts.par, opts.kernel_tol())?;
+    let op = Operator::with_kernel_tol(scene, grid, opts.par, opts.kernel_tol(), &opts.cache)?;
     let (kernel, assembly) = (op.kernel_seconds, op.assembly_seconds);
     let mut inner = Inner {
         scene,

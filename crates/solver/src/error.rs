@@ -38,15 +38,17 @@ pub enum SolverError {
     Interrupted,
     /// The grid needs more memory than the budget allows.
     #[error(
-        "grid of {nodes} nodes needs {:.1} GiB, more than the memory budget of {:.0} GiB",
+        "grid of {nodes} nodes needs {:.1} GiB, more than the memory budget of {:.1} GiB",
         *bytes as f64 / (1u64 << 30) as f64,
-        crate::operator::MEMORY_BUDGET as f64 / (1u64 << 30) as f64
+        *budget as f64 / (1u64 << 30) as f64
     )]
     TooLarge {
         /// Nodes of the grid.
         nodes: usize,
-        /// Bytes the operator would need.
+        /// Bytes the operator would need ([`crate::memory::operator_bytes`]).
         bytes: usize,
+        /// The budget it exceeds ([`crate::memory::MEMORY_BUDGET`]).
+        budget: usize,
     },
     /// `tol` cannot be reached within the grid limit or the memory budget,
     /// even at the theoretical convergence rate; raised as soon as that is

@@ -5,6 +5,7 @@
 use serde::Serialize;
 
 use crate::error::{Result, SolverError};
+use crate::memory;
 
 /// A computational rectangle `x_lo <= x <= x_hi, |y| <= y_half` in the
 /// dimensionless variables of spec section 4 (x is the offset from `lam`).
@@ -108,7 +109,8 @@ impl Grid {
 
     /// The grid of spacing `h` on `rect`; `(x_hi - x_lo) / h` and
     /// `2 y_half / h` must be integers, and the operator on it must fit the
-    /// memory budget ([`SolverError::TooLarge`] otherwise).
+    /// memory budget ([`SolverError::TooLarge`] otherwise; the one place the
+    /// operator's size is checked, before anything is allocated).
     pub fn on(rect: &Rectangle, h: f64) -> Result<Grid> {
         let bad = |range: String| SolverError::InvalidInput {
             name: "h",
@@ -131,11 +133,12 @@ impl Grid {
         };
         // Refuse before allocating anything.
         let (fx, fy) = (cx + 1.0, cy + 1.0);
-        let bytes = crate::operator::bytes_for(fx, fy);
-        if bytes > crate::operator::MEMORY_BUDGET as f64 {
+        let bytes = memory::operator_bytes_f64(fx, fy);
+        if bytes > memory::MEMORY_BUDGET as f64 {
             return Err(SolverError::TooLarge {
-                nodes: (fx * fy).min(usize::MAX as f64) as usize,
-                bytes: bytes.min(usize::MAX as f64) as usize,
+                nodes: memory::saturate(fx * fy),
+                bytes: memory::saturate(bytes),
+                budget: memory::MEMORY_BUDGET,
             });
         }
         let (cx, cy) = (cx as usize, cy as usize);

@@ -30,12 +30,14 @@
 #![allow(clippy::needless_range_loop)]
 
 pub mod budget;
+pub mod cache;
 pub mod domain;
 pub mod equilibrium;
 pub mod error;
 mod fft;
 pub mod fit;
 pub mod grid;
+pub mod memory;
 pub mod method;
 pub mod operator;
 pub mod punch;
@@ -79,6 +81,9 @@ pub struct SolveOptions {
     pub domain: Domain,
     /// Set to `true` from another thread to stop with [`SolverError::Interrupted`].
     pub cancel: Option<Arc<AtomicBool>>,
+    /// Wedges and `K_*` tables built so far (default: a fresh, empty cache;
+    /// clones of the options share it, so pass one to reuse across solves).
+    pub cache: cache::KernelCache,
 }
 
 impl Default for SolveOptions {
@@ -92,6 +97,7 @@ impl Default for SolveOptions {
             par: Par::Rayon,
             domain: Domain::Auto,
             cancel: None,
+            cache: cache::KernelCache::new(),
         }
     }
 }

@@ -12,95 +12,33 @@
 //! are stored frequency-major so each product runs over contiguous memory.
 
 use rayon::prelude::*;
-use std::sync::{Arc, Mutex};
+use std::sync::Arc;
 use std::time::Instant;
-use wedgecontact_kernel::wedge::{Face, KStarTable, Wedge, WedgeOptions};
+use wedgecontact_kernel::wedge::{KStarTable, WedgeOptions};
 use wedgecontact_kernel::Par;
 
-use crate::error::{Result, SolverError};
+use crate::cache::KernelCache;
+use crate::error::Result;
 use crate::fft::{Fft, Work, C64};
 use crate::grid::Grid;
+use crate::memory;
 use crate::scene::Scene;
 
-/// Wedges already built, by `(face, alpha, nu, kernel tol)`: their Bessel-row caches
-/// then serve every refinement level, force-control step and sweep point.
-static WEDGES: Mutex<Vec<(WedgeKey, Arc<Wedge>)>> = Mutex::new(Vec::new());
-/// `K_*` tables already computed (scenes differing only in coating or load
-/// share them), by wedge and grid. Small: tables of fine grids are large.
-static TABLES: Mutex<Vec<(TableKey, Arc<KStarTable>)>> = Mutex::new(Vec::new());
-/// `(face, alpha, nu, tol)` bit patterns.
-type WedgeKey = (Face, u64, u64, u64);
-/// The wedge key with the radii and `dz` of the grid.
-type TableKey = (Face, u64, u64, u64, Vec<u64>, Vec<u64>);
-const WEDGES_MAX: usize = 8;
-const TABLES_MAX: usize = 4;
-
-fn cached_wedge(scene: &Scene, tol: f64) -> Result<Arc<Wedge>> {
-    let key = (
-        scene.face,
-        scene.alpha.to_bits(),
-        scene.nu.to_bits(),
-        tol.to_bits(),
-    );
-    let mut cache = WEDGES.lock().unwrap_or_else(|e| e.into_inner());
-    if let Some((_, w)) = cache.iter().find(|(k, _)| *k == key) {
-        return Ok(w.clone());
-    }
-    let w = Arc::new(Wedge::with_options(
-        scene.alpha,
-        scene.nu,
-        scene.face,
-        WedgeOptions { tol },
-    )?);
-    if cache.len() >= WEDGES_MAX {
-        cache.remove(0);
-    }
-    cache.push((key, w.clone()));
-    Ok(w)
+/// The `K_*` part of an operator on one grid: a pure function of the
+/// wedge and the grid, kept in a [`KernelCache`] (scenes differing only in
+/// coating or load, and repeated grids, share it).
+#[derive(Debug)]
+pub(crate) struct KStarPart {
+    table: KStarTable,
 }
 
-/// `K_*` on the grid, reused when the same wedge and grid were seen recently
-/// (identical numbers either way: the table is a pure function of its key).
-fn cached_table(wedge: &Wedge, radii: &[f64], dz: &[f64], par: Par) -> Result<Arc<KStarTable>> {
-    let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<u64>>();
-    let key = (
-        wedge.face(),
-        wedge.alpha().to_bits(),
-        wedge.nu().to_bits(),
-        wedge.options().tol.to_bits(),
-        bits(radii),
-        bits(dz),
-    );
-    if let Some((_, t)) = TABLES
-        .lock()
-        .unwrap_or_else(|e| e.into_inner())
-        .iter()
-        .find(|(k, _)| *k == key)
-    {
-        return Ok(t.clone());
+impl KStarPart {
+    /// Bytes held.
+    pub(crate) fn bytes(&self) -> usize {
+        let t = &self.table;
+        8 * (t.values.len() + t.radii.len() + t.dz.len())
     }
-    let t = Arc::new(wedge.k_star_grid(radii, dz, par)?);
-    let mut cache = TABLES.lock().unwrap_or_else(|e| e.into_inner());
-    if cache.len() >= TABLES_MAX {
-        cache.remove(0);
-    }
-    cache.push((key, t.clone()));
-    Ok(t)
 }
-
-/// Forget every cached wedge and `K_*` table, so that the next solve builds
-/// them afresh (for tests that the tables themselves are deterministic).
-///
-/// ```
-/// wedgecontact_solver::operator::clear_caches();
-/// ```
-pub fn clear_caches() {
-    WEDGES.lock().unwrap_or_else(|e| e.into_inner()).clear();
-    TABLES.lock().unwrap_or_else(|e| e.into_inner()).clear();
-}
-
-/// Memory the operator may use (bytes).
-pub const MEMORY_BUDGET: usize = 4 << 30;
 
 /// `Int_{[x1,x2] x [y1,y2]} dx dy / sqrt(x^2 + y^2)` by the antiderivative
 /// `x asinh(y / |x|) + y asinh(x / |y|)` (its limit 0 on the axes); this is
@@ -120,12 +58,6 @@ pub fn rect_integral(x1: f64, x2: f64, y1: f64, y2: f64) -> f64 {
         a + b
     };
     f(x2, y2) - f(x1, y2) - f(x2, y1) + f(x1, y1)
-}
-
-/// Bytes of an operator on `nx x ny` nodes (in f64: callers check before allocating):
-/// the `K_*` table and the circulant spectra, `nx^2 ny` doubles each, and vectors.
-pub(crate) fn bytes_for(nx: f64, ny: f64) -> f64 {
-    8.0 * nx * nx * (2.0 * ny) + 64.0 * nx * ny
 }
 
 /// Run `f(index, chunk)` over `chunk`-sized pieces of `data`, serially or on rayon.
@@ -194,7 +126,7 @@ pub struct Operator {
     /// `C_R` of a cell at offset `(a h, b h)`, at `b * nx + a`.
     cr: Vec<f64>,
     /// `K_*` on the grid, `None` where it is not used.
-    kstar: Option<Arc<KStarTable>>,
+    kstar: Option<Arc<KStarPart>>,
     /// Circulant eigenvalues `hat T_f[i][k]` at `(i * nf + f) * nx + k`,
     /// `nf = L/2 + 1` (real: the circulant of a symmetric sequence is even).
     hat: Vec<f64>,
@@ -207,43 +139,52 @@ pub struct Operator {
 }
 
 impl Operator {
-    /// Bytes an operator on `grid` needs (spectra, `K_*` table).
+    /// Bytes an operator on `grid` needs at most ([`memory::operator_bytes`]).
     pub fn bytes_needed(grid: &Grid) -> usize {
-        bytes_for(grid.nx as f64, grid.ny as f64) as usize
+        memory::operator_bytes(grid.nx, grid.ny)
     }
 
     /// Assemble `C` for `scene` on `grid` with `K_*` at the kernel's default
-    /// tolerance; `K_*` is skipped for the half-space and for wedges where it vanishes.
+    /// tolerance and a cache of its own; `K_*` is skipped for the half-space
+    /// and for wedges where it vanishes.
     pub fn new(scene: &Scene, grid: &Grid, par: Par) -> Result<Operator> {
-        Self::with_kernel_tol(scene, grid, par, WedgeOptions::default().tol)
+        Self::with_kernel_tol(
+            scene,
+            grid,
+            par,
+            WedgeOptions::default().tol,
+            &KernelCache::new(),
+        )
     }
 
-    /// As [`Operator::new`], with `K_*` to `kernel_tol` relative to `1/(r + x)`.
+    /// As [`Operator::new`], with `K_*` to `kernel_tol` relative to
+    /// `1/(r + x)`, the wedge and its `K_*` part taken from (and kept in) `cache`.
+    /// The grid's size was checked against the memory budget by [`Grid::on`].
     pub fn with_kernel_tol(
         scene: &Scene,
         grid: &Grid,
         par: Par,
         kernel_tol: f64,
+        cache: &KernelCache,
     ) -> Result<Operator> {
-        let bytes = Self::bytes_needed(grid);
-        if bytes > MEMORY_BUDGET {
-            return Err(SolverError::TooLarge {
-                nodes: grid.len(),
-                bytes,
-            });
-        }
         let (nx, ny, h) = (grid.nx, grid.ny, grid.h);
         let t0 = Instant::now();
         let kstar = if scene.is_half_space() {
             None
         } else {
-            let wedge = cached_wedge(scene, kernel_tol)?;
+            let wedge = cache.wedge(scene, kernel_tol)?;
             if wedge.is_zero() {
                 None
             } else {
                 let radii: Vec<f64> = grid.x.iter().map(|x| scene.lam + x).collect();
                 let dz: Vec<f64> = (0..ny).map(|m| m as f64 * h).collect();
-                Some(cached_table(&wedge, &radii, &dz, par)?)
+                // Room for the rest of the operator (the spectra) beside the cache.
+                let room = memory::operator_bytes(nx, ny) / 2;
+                Some(cache.part(&wedge, &radii, &dz, room, || {
+                    Ok(KStarPart {
+                        table: wedge.k_star_grid(&radii, &dz, par)?,
+                    })
+                })?)
             }
         };
         let kernel_seconds = t0.elapsed().as_secs_f64();
@@ -302,7 +243,7 @@ impl Operator {
         let nx = self.grid.nx;
         let mut v = self.cr[m * nx + i.abs_diff(k)];
         if let Some(t) = &self.kstar {
-            v += self.grid.h * self.grid.h * t.get(i, k, m);
+            v += self.grid.h * self.grid.h * t.table.get(i, k, m);
         }
         v
     }
@@ -403,6 +344,7 @@ impl Operator {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::error::SolverError;
     use wedgecontact_kernel::wedge::Face;
 
     #[test]
@@ -468,10 +410,10 @@ mod tests {
         for h in [1.0 / 512.0, 1.0 / 2048.0, 1e-12] {
             assert!(matches!(
                 Grid::new(0.5, h),
-                Err(SolverError::TooLarge { .. })
+                Err(SolverError::TooLarge { budget, .. }) if budget == memory::MEMORY_BUDGET
             ));
         }
         let fits = Grid::new(0.5, 1.0 / 256.0).unwrap();
-        assert!(Operator::bytes_needed(&fits) <= MEMORY_BUDGET);
+        assert!(Operator::bytes_needed(&fits) <= memory::MEMORY_BUDGET);
     }
 }

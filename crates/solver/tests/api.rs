@@ -214,8 +214,8 @@ fn sequential_and_parallel_are_identical() {
     for compliance in [0.0, 0.3] {
         let mut scene = Scene::table1(Face::Free, compliance);
         scene.alpha = 2.0;
+        // Default options: a fresh kernel cache for each solve.
         let run = |par| {
-            wedgecontact_solver::operator::clear_caches();
             solve(
                 &scene,
                 &SolveOptions {

@@ -1,19 +1,20 @@
 //! Determinism: the same scene gives bit-identical results on a rayon pool of
 //! one thread and of two threads (kernel tables, FFT matvecs, CG reductions).
-//! The caches of wedges and `K_*` tables are cleared before each solve, so
-//! that both build their tables themselves.
+//! Each solve gets a fresh kernel cache, so that both build their tables
+//! themselves.
 
-use wedgecontact_solver::{
-    operator::clear_caches, solve, Face, Par, Scene, Solution, SolveOptions,
-};
+use wedgecontact_solver::{cache::KernelCache, solve, Face, Par, Scene, Solution, SolveOptions};
 
 fn on_pool(threads: usize, scene: &Scene, opts: &SolveOptions) -> Solution {
-    clear_caches();
+    let opts = SolveOptions {
+        cache: KernelCache::new(),
+        ..opts.clone()
+    };
     rayon::ThreadPoolBuilder::new()
         .num_threads(threads)
         .build()
         .unwrap()
-        .install(|| solve(scene, opts).unwrap())
+        .install(|| solve(scene, &opts).unwrap())
 }
 
 #[test]

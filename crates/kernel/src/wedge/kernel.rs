@@ -133,6 +133,21 @@ impl Wedge {
     pub fn options(&self) -> WedgeOptions {
         self.options
     }
+    /// Bytes held by the Bessel-row cache (shared by clones): an owner that
+    /// keeps wedges alive counts them in its memory budget with this.
+    ///
+    /// ```
+    /// use wedgecontact_kernel::wedge::{Face, Wedge};
+    /// let w = Wedge::new(1.4, 0.3, Face::Clamped).unwrap();
+    /// assert_eq!(w.cache_bytes(), 0);
+    /// w.k_star_grid(&[0.4, 0.5, 0.6], &[0.0, 0.1], Default::default()).unwrap();
+    /// assert!(w.cache_bytes() > 0);
+    /// ```
+    pub fn cache_bytes(&self) -> usize {
+        let cache = self.rows_cache.lock().unwrap_or_else(|e| e.into_inner());
+        cache.values().map(|r| r.bytes()).sum()
+    }
+
     /// True when `K_*` vanishes identically (Problem C at `alpha = pi`).
     pub fn is_zero(&self) -> bool {
         matches!(self.route, Route::Zero)

@@ -74,6 +74,11 @@ pub(crate) struct Rows {
 }
 
 impl Rows {
+    /// Bytes held by these rows.
+    pub(crate) fn bytes(&self) -> usize {
+        8 * (self.b.len() + self.y.len())
+    }
+
     /// `K~(s_k r)^T Q K~(s_k x)` with `self` at `r` and `other` at `x`.
     #[inline]
     pub(crate) fn dot_bq(&self, other: &Rows, k: usize) -> f64 {
