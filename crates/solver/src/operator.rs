@@ -3,13 +3,23 @@
 //!
 //! `C = C_R + C_*`: `C_R` is the exact integral of `1/R` over each cell, `C_*`
 //! the midpoint rule `h^2 K_*(lam + x_i, lam + x_k, y_j - y_l)`. Both depend on
-//! `y_j - y_l` only, so `C` is a block-Toeplitz matrix in y with `nx x nx`
-//! blocks `T_m`, `m = |j - l|`; the matvec embeds each Toeplitz sequence in a
-//! circulant and runs in `O(nx^2 ny + nx ny log ny)` (no dense matrix): a
-//! symmetric Toeplitz block of order `ny` is the leading block of the
-//! circulant of its even extension, of period `L = 2 ny - 2` (a power of two
-//! on every `h = 2^-k` grid), whose eigenvalues are real. The spectra of `q`
-//! are stored frequency-major so each product runs over contiguous memory.
+//! `y_j - y_l` only, so `C` is block-Toeplitz in y with `nx x nx` blocks
+//! `T_m`, `m = |j - l|`; no dense matrix is formed. A symmetric Toeplitz
+//! sequence of order `n` is the leading block of the circulant of its even
+//! extension, of period `2 n - 2` (a power of two on every `h = 2^-k` grid
+//! of the paper's rectangle), whose eigenvalues are real.
+//!
+//! - `C_R` depends on `|x_i - x_k|` too: it is two-level Toeplitz, so one 2-D
+//!   circulant of size `(2 nx - 2) x (2 ny - 2)` holds it: `O(N)` memory
+//!   (its real spectrum, `nx ny` values) and `O(N log N)` per product
+//!   (real FFTs along y, then along x for the real and imaginary parts).
+//! - `C_*` is not Toeplitz in x: per frequency `f` along y a dense `nx x nx`
+//!   block `hat T_f`, `nx^2 ny` values (the `K_*` table transformed in place,
+//!   so the table and its spectra are never held together), `O(nx^2 ny)` per
+//!   product. It is what a [`KernelCache`] keeps.
+//!
+//! The spectra of `q` are stored frequency-major so each product runs over
+//! contiguous memory.
 
 use rayon::prelude::*;
 use std::sync::Arc;
@@ -24,19 +34,91 @@ use crate::grid::Grid;
 use crate::memory;
 use crate::scene::Scene;
 
-/// The `K_*` part of an operator on one grid: a pure function of the
-/// wedge and the grid, kept in a [`KernelCache`] (scenes differing only in
-/// coating or load, and repeated grids, share it).
+/// The `K_*` part of an operator on one grid, in the frequency domain along
+/// y: a pure function of the wedge and the grid, kept in a [`KernelCache`]
+/// (scenes differing only in coating or load, and repeated grids, share it).
 #[derive(Debug)]
 pub(crate) struct KStarPart {
-    table: KStarTable,
+    /// `h^2` times the circulant eigenvalues of `K_*` along y, `hat T_f[i][k]`
+    /// at `(i * ny + f) * nx + k` (`ny` bins: the period is `2 ny - 2`).
+    hat: Vec<f64>,
+    /// `h^2 K_*(r_i, r_i, 0)`.
+    diag: Vec<f64>,
+    /// `sum_k |C_R + C_*|` of block `m` on line `i`, at `i * ny + m`.
+    abs_sums: Vec<f64>,
 }
 
 impl KStarPart {
     /// Bytes held.
     pub(crate) fn bytes(&self) -> usize {
-        let t = &self.table;
-        8 * (t.values.len() + t.radii.len() + t.dz.len())
+        8 * (self.hat.len() + self.diag.len() + self.abs_sums.len())
+    }
+
+    /// Transform `table` (on the grid's radii and `dz = m h`) in place into
+    /// its spectra along y; `cr` gives `C_R` for the absolute row sums.
+    fn new(table: KStarTable, cr: &[f64], grid: &Grid, fy: &Fft, par: Par) -> KStarPart {
+        let (nx, ny, h2) = (grid.nx, grid.ny, grid.h * grid.h);
+        debug_assert_eq!((table.radii.len(), table.dz.len()), (nx, ny));
+        let l = fy.len();
+        let mut hat = table.values;
+        let mut abs_sums = vec![0.0; nx * ny];
+        let mut diag = vec![0.0; nx];
+        for (i, d) in diag.iter_mut().enumerate() {
+            *d = h2 * hat[(i * nx + i) * ny];
+        }
+        // Slab i holds [k][m]: per k, the row sums and the even extension's
+        // spectrum (ny real bins), written frequency-major [f][k] via `tmp`.
+        let slab = |(w, tmp): &mut (Work, Vec<f64>), i: usize, s: &mut [f64], sums: &mut [f64]| {
+            for k in 0..nx {
+                let row = &s[k * ny..(k + 1) * ny];
+                w.x.fill(0.0);
+                for m in 0..ny {
+                    let t = h2 * row[m];
+                    sums[m] += (cr[m * nx + i.abs_diff(k)] + t).abs();
+                    w.x[m] = t;
+                    if m > 0 {
+                        w.x[l - m] = t;
+                    }
+                }
+                fy.forward(w);
+                for f in 0..ny {
+                    tmp[f * nx + k] = w.spec[f].re;
+                }
+            }
+            s.copy_from_slice(tmp);
+        };
+        let init = || (fy.work(), vec![0.0; nx * ny]);
+        match par {
+            Par::Seq => {
+                let mut w = init();
+                hat.chunks_mut(nx * ny)
+                    .zip(abs_sums.chunks_mut(ny))
+                    .enumerate()
+                    .for_each(|(i, (s, sums))| slab(&mut w, i, s, sums));
+            }
+            Par::Rayon => hat
+                .par_chunks_mut(nx * ny)
+                .zip(abs_sums.par_chunks_mut(ny))
+                .enumerate()
+                .for_each_init(init, |w, (i, (s, sums))| slab(w, i, s, sums)),
+        }
+        KStarPart {
+            hat,
+            diag,
+            abs_sums,
+        }
+    }
+
+    /// `h^2 K_*` at lines `(i, k)`, `m` rows apart, from the spectra: the
+    /// inverse of the even extension's real DFT (`O(ny)`).
+    fn value(&self, nx: usize, ny: usize, i: usize, k: usize, m: usize) -> f64 {
+        let l = (2 * ny - 2) as f64;
+        let at = |f: usize| self.hat[(i * ny + f) * nx + k];
+        let sign = if m % 2 == 0 { 1.0 } else { -1.0 };
+        let inner: f64 = (1..ny - 1)
+            .map(|f| at(f) * (2.0 * std::f64::consts::PI * (f * m) as f64 / l).cos())
+            .sum();
+        (at(0) + sign * at(ny - 1) + 2.0 * inner) / l
     }
 }
 
@@ -125,16 +207,18 @@ pub struct Operator {
     grid: Grid,
     /// `C_R` of a cell at offset `(a h, b h)`, at `b * nx + a`.
     cr: Vec<f64>,
+    /// Real 2-D spectrum of `C_R`'s even extension, divided by the period in
+    /// x: bin `(f, g)` (f along y, g along x) at `f * nx + g`.
+    cr_hat: Vec<f64>,
     /// `K_*` on the grid, `None` where it is not used.
     kstar: Option<Arc<KStarPart>>,
-    /// Circulant eigenvalues `hat T_f[i][k]` at `(i * nf + f) * nx + k`,
-    /// `nf = L/2 + 1` (real: the circulant of a symmetric sequence is even).
-    hat: Vec<f64>,
-    fft: Fft,
+    /// Real FFTs along y (period `2 ny - 2`) and along x (`2 nx - 2`).
+    fy: Fft,
+    fx: Fft,
     norm_inf: f64,
     /// Seconds spent in the kernel crate (`K_*` table).
     pub kernel_seconds: f64,
-    /// Seconds spent assembling blocks and their spectra.
+    /// Seconds spent assembling `C_R` and the spectra.
     pub assembly_seconds: f64,
 }
 
@@ -169,27 +253,6 @@ impl Operator {
     ) -> Result<Operator> {
         let (nx, ny, h) = (grid.nx, grid.ny, grid.h);
         let t0 = Instant::now();
-        let kstar = if scene.is_half_space() {
-            None
-        } else {
-            let wedge = cache.wedge(scene, kernel_tol)?;
-            if wedge.is_zero() {
-                None
-            } else {
-                let radii: Vec<f64> = grid.x.iter().map(|x| scene.lam + x).collect();
-                let dz: Vec<f64> = (0..ny).map(|m| m as f64 * h).collect();
-                // Room for the rest of the operator (the spectra) beside the cache.
-                let room = memory::operator_bytes(nx, ny) / 2;
-                Some(cache.part(&wedge, &radii, &dz, room, || {
-                    Ok(KStarPart {
-                        table: wedge.k_star_grid(&radii, &dz, par)?,
-                    })
-                })?)
-            }
-        };
-        let kernel_seconds = t0.elapsed().as_secs_f64();
-
-        let t1 = Instant::now();
         // 1/R on a cell at offset (a h, b h): h times the unit-cell integral.
         let unit = |a: usize, b: usize| {
             let (a, b) = (a as f64, b as f64);
@@ -201,55 +264,86 @@ impl Operator {
                 cr[b * nx + a] = unit(a, b);
             }
         }
+        let fy = Fft::new(2 * ny - 2);
+        // Kernel time: the wedge and its K_* table (not their transform).
+        let (t1, mut transform) = (Instant::now(), 0.0);
+        let kstar = if scene.is_half_space() {
+            None
+        } else {
+            let wedge = cache.wedge(scene, kernel_tol)?;
+            if wedge.is_zero() {
+                None
+            } else {
+                let radii: Vec<f64> = grid.x.iter().map(|x| scene.lam + x).collect();
+                let dz: Vec<f64> = (0..ny).map(|m| m as f64 * h).collect();
+                let room = memory::operator_bytes(nx, ny) - memory::kstar_bytes(nx, ny);
+                Some(cache.part(&wedge, &radii, &dz, room, || {
+                    let table = wedge.k_star_grid(&radii, &dz, par)?;
+                    let t = Instant::now();
+                    let part = KStarPart::new(table, &cr, grid, &fy, par);
+                    transform = t.elapsed().as_secs_f64();
+                    Ok(part)
+                })?)
+            }
+        };
+        let kernel_seconds = t1.elapsed().as_secs_f64() - transform;
         let mut op = Operator {
             grid: grid.clone(),
             cr,
+            cr_hat: Vec::new(),
             kstar,
-            hat: Vec::new(),
-            // A symmetric Toeplitz matrix of order ny is the leading block of
-            // the circulant of its even extension, period 2 ny - 2.
-            fft: Fft::new((2 * ny).max(4) - 2),
+            fy,
+            fx: Fft::new(2 * nx - 2),
             norm_inf: 0.0,
             kernel_seconds,
             assembly_seconds: 0.0,
         };
-        let (l, nf) = (op.fft.len(), op.fft.bins());
-        let mut hat = vec![0.0; nx * nf * nx];
-        chunks_fft(par, &op.fft, &mut hat, nf * nx, |w, i, row| {
-            for k in 0..nx {
-                w.x.fill(0.0);
-                for m in 0..ny {
-                    let t = op.block(m, i, k);
-                    w.x[m] = t;
-                    if m > 0 {
-                        w.x[l - m] = t;
-                    }
-                }
-                op.fft.forward(w);
-                for f in 0..nf {
-                    row[f * nx + k] = w.spec[f].re;
-                }
-            }
-        });
-        op.hat = hat;
+        op.cr_hat = op.cr_spectrum(par);
         op.norm_inf = op.row_sum_max(par);
-        op.assembly_seconds = t1.elapsed().as_secs_f64();
+        op.assembly_seconds = t0.elapsed().as_secs_f64() - kernel_seconds;
         Ok(op)
     }
 
-    /// `T_m[i][k]`: the influence at line `i` of a cell on line `k`, `m` rows away.
-    #[inline]
-    fn block(&self, m: usize, i: usize, k: usize) -> f64 {
-        let nx = self.grid.nx;
-        let mut v = self.cr[m * nx + i.abs_diff(k)];
-        if let Some(t) = &self.kstar {
-            v += self.grid.h * self.grid.h * t.table.get(i, k, m);
-        }
-        v
+    /// The real 2-D spectrum of `C_R`'s even extension: along y for each
+    /// offset `a`, then along x for each bin `f`; divided by the x period.
+    fn cr_spectrum(&self, par: Par) -> Vec<f64> {
+        let (nx, ny) = (self.grid.nx, self.grid.ny);
+        let (ly, lx) = (self.fy.len(), self.fx.len());
+        let mut along_y = vec![0.0; nx * ny];
+        chunks_fft(par, &self.fy, &mut along_y, ny, |w, a, r| {
+            w.x.fill(0.0);
+            for b in 0..ny {
+                let t = self.cr[b * nx + a];
+                w.x[b] = t;
+                if b > 0 {
+                    w.x[ly - b] = t;
+                }
+            }
+            self.fy.forward(w);
+            for f in 0..ny {
+                r[f] = w.spec[f].re;
+            }
+        });
+        let mut hat = vec![0.0; ny * nx];
+        chunks_fft(par, &self.fx, &mut hat, nx, |w, f, c| {
+            w.x.fill(0.0);
+            for a in 0..nx {
+                let t = along_y[a * ny + f];
+                w.x[a] = t;
+                if a > 0 {
+                    w.x[lx - a] = t;
+                }
+            }
+            self.fx.forward(w);
+            for g in 0..nx {
+                c[g] = w.spec[g].re / lx as f64;
+            }
+        });
+        hat
     }
 
     /// `||C||_inf` from the blocks: per line `i`, prefix sums over `m` of the
-    /// block row sums give every row sum at once.
+    /// block row sums `sum_k |T_m[i][k]|` give every row sum at once.
     fn row_sum_max(&self, par: Par) -> f64 {
         let (nx, ny) = (self.grid.nx, self.grid.ny);
         let mut best = vec![0.0; nx];
@@ -257,7 +351,10 @@ impl Operator {
             // prefix[m] = sum_{m' < m} sum_k |T_m'[i][k]|
             let mut prefix = vec![0.0; ny + 1];
             for m in 0..ny {
-                let s: f64 = (0..nx).map(|k| self.block(m, i, k).abs()).sum();
+                let s = match &self.kstar {
+                    Some(p) => p.abs_sums[i * ny + m],
+                    None => (0..nx).map(|k| self.cr[m * nx + i.abs_diff(k)].abs()).sum(),
+                };
                 prefix[m + 1] = prefix[m] + s;
             }
             b[0] = (0..ny)
@@ -272,16 +369,26 @@ impl Operator {
         &self.grid
     }
 
-    /// One matrix entry `C_pq` (node indices `j * nx + i`).
+    /// One matrix entry `C_pq` (node indices `j * nx + i`); `O(ny)` where
+    /// `K_*` is present (it is held as spectra).
     pub fn entry(&self, p: usize, q: usize) -> f64 {
-        let nx = self.grid.nx;
+        let (nx, ny) = (self.grid.nx, self.grid.ny);
         let (i, j, k, l) = (p % nx, p / nx, q % nx, q / nx);
-        self.block(j.abs_diff(l), i, k)
+        let m = j.abs_diff(l);
+        let star = self.kstar.as_ref().map_or(0.0, |t| {
+            if m == 0 && i == k {
+                t.diag[i]
+            } else {
+                t.value(nx, ny, i, k, m)
+            }
+        });
+        self.cr[m * nx + i.abs_diff(k)] + star
     }
 
     /// Diagonal entry at node `p`.
     pub fn diag(&self, p: usize) -> f64 {
-        self.entry(p, p)
+        let i = p % self.grid.nx;
+        self.cr[0] + self.kstar.as_ref().map_or(0.0, |t| t.diag[i])
     }
 
     /// Largest absolute row sum `||C||_inf`.
@@ -293,37 +400,59 @@ impl Operator {
     /// give identical results: the same scalar code computes each value.
     pub fn apply(&self, q: &[f64], out: &mut [f64], par: Par) {
         let (nx, ny) = (self.grid.nx, self.grid.ny);
-        let (l, nf) = (self.fft.len(), self.fft.bins());
+        let ly = self.fy.len();
         // Spectra of the columns x = x_k along y, [k][f] ...
-        let mut cols = vec![C64::default(); nx * nf];
-        chunks_fft(par, &self.fft, &mut cols, nf, |w, k, s| {
+        let mut cols = vec![C64::default(); nx * ny];
+        chunks_fft(par, &self.fy, &mut cols, ny, |w, k, s| {
             w.x.fill(0.0);
             for j in 0..ny {
                 w.x[j] = q[j * nx + k];
             }
-            self.fft.forward(w);
+            self.fy.forward(w);
             s.copy_from_slice(&w.spec);
         });
         // ... stored frequency-major, [f][k], for contiguous products.
-        let (mut sre, mut sim) = (vec![0.0; nf * nx], vec![0.0; nf * nx]);
+        let (mut sre, mut sim) = (vec![0.0; ny * nx], vec![0.0; ny * nx]);
         for k in 0..nx {
-            for f in 0..nf {
-                let c = cols[k * nf + f];
+            for f in 0..ny {
+                let c = cols[k * ny + f];
                 sre[f * nx + k] = c.re;
                 sim[f * nx + k] = c.im;
             }
         }
-        // Per line i: Y_f = sum_k hat T_f[i][k] Q_f[k], then back to y.
-        let mut lines = vec![0.0; nx * ny];
-        chunks_fft(par, &self.fft, &mut lines, ny, |w, i, line| {
-            for f in 0..nf {
-                let t = &self.hat[(i * nf + f) * nx..(i * nf + f + 1) * nx];
-                let s = f * nx..(f + 1) * nx;
-                w.spec[f] = C64::new(dot(t, &sre[s.clone()]), dot(t, &sim[s]));
+        drop(cols);
+        // C_R per bin f: the circulant along x, on the real and imaginary
+        // parts separately (its spectrum is real); [f][re | im][i].
+        let mut yr = vec![0.0; ny * 2 * nx];
+        chunks_fft(par, &self.fx, &mut yr, 2 * nx, |w, f, out| {
+            let c = &self.cr_hat[f * nx..(f + 1) * nx];
+            for (part, src) in [&sre, &sim].into_iter().enumerate() {
+                w.x.fill(0.0);
+                w.x[..nx].copy_from_slice(&src[f * nx..(f + 1) * nx]);
+                self.fx.forward(w);
+                for (s, c) in w.spec.iter_mut().zip(c) {
+                    *s *= *c;
+                }
+                self.fx.inverse(w);
+                out[part * nx..(part + 1) * nx].copy_from_slice(&w.x[..nx]);
             }
-            self.fft.inverse(w);
+        });
+        // Per line i: Y_f = (C_R Q)_f[i] + sum_k hat T_f[i][k] Q_f[k], then back to y.
+        let mut lines = vec![0.0; nx * ny];
+        chunks_fft(par, &self.fy, &mut lines, ny, |w, i, line| {
+            for f in 0..ny {
+                let (mut re, mut im) = (yr[f * 2 * nx + i], yr[f * 2 * nx + nx + i]);
+                if let Some(t) = &self.kstar {
+                    let t = &t.hat[(i * ny + f) * nx..(i * ny + f + 1) * nx];
+                    let s = f * nx..(f + 1) * nx;
+                    re += dot(t, &sre[s.clone()]);
+                    im += dot(t, &sim[s]);
+                }
+                w.spec[f] = C64::new(re, im);
+            }
+            self.fy.inverse(w);
             for j in 0..ny {
-                line[j] = w.x[j] / l as f64;
+                line[j] = w.x[j] / ly as f64;
             }
         });
         for i in 0..nx {
@@ -345,7 +474,7 @@ impl Operator {
 mod tests {
     use super::*;
     use crate::error::SolverError;
-    use wedgecontact_kernel::wedge::Face;
+    use wedgecontact_kernel::wedge::{Face, Wedge};
 
     #[test]
     fn unit_cell_self_influence_is_4_asinh_1() {
@@ -361,59 +490,108 @@ mod tests {
         );
     }
 
-    #[test]
-    fn fft_matvec_equals_dense_sum() {
-        let scene = Scene::table1(Face::Sliding, 0.0);
-        let grid = Grid::new(0.5, 0.25).unwrap();
-        let op = Operator::new(&scene, &grid, Par::Seq).unwrap();
+    /// The dense `C` built from its definition: `h rect_integral` of the
+    /// offset and `h^2 K_*` from the kernel's own grid table (no FFT).
+    fn dense(scene: &Scene, grid: &Grid) -> Vec<f64> {
+        let (nx, ny, h) = (grid.nx, grid.ny, grid.h);
         let n = grid.len();
-        let q: Vec<f64> = (0..n).map(|p| ((p * 13 % 7) as f64 - 2.5) / 3.0).collect();
-        let fast = op.mul(&q, Par::Seq);
+        let table = if scene.is_half_space() {
+            None
+        } else {
+            let w = Wedge::new(scene.alpha, scene.nu, scene.face).unwrap();
+            let radii: Vec<f64> = grid.x.iter().map(|x| scene.lam + x).collect();
+            let dz: Vec<f64> = (0..ny).map(|m| m as f64 * h).collect();
+            Some(w.k_star_grid(&radii, &dz, Par::Seq).unwrap())
+        };
+        let mut c = vec![0.0; n * n];
         for p in 0..n {
-            let slow: f64 = (0..n).map(|s| op.entry(p, s) * q[s]).sum();
-            assert!((fast[p] - slow).abs() < 1e-12 * (1.0 + slow.abs()), "{p}");
+            for s in 0..n {
+                let (i, j, k, l) = (p % nx, p / nx, s % nx, s / nx);
+                let (a, b) = (i.abs_diff(k) as f64, j.abs_diff(l) as f64);
+                let star = table.as_ref().map_or(0.0, |t| t.get(i, k, j.abs_diff(l)));
+                c[p * n + s] = h * rect_integral(a - 0.5, a + 0.5, b - 0.5, b + 0.5) + h * h * star;
+            }
         }
-        // symmetric, mirror term included
-        let (x, y) = (&grid.x, &grid.y);
-        let (p, s) = (2 * grid.nx + 1, 5 * grid.nx + 4);
-        let mirror = grid.h * grid.h / ((2.0 + x[1] + x[4]).powi(2) + (y[2] - y[5]).powi(2)).sqrt();
-        let r = grid.h * rect_integral(2.5, 3.5, 2.5, 3.5);
-        assert!((op.entry(p, s) - op.entry(s, p)).abs() < 1e-15);
-        assert!((op.entry(p, s) - r - mirror).abs() < 1e-14);
+        c
     }
 
-    #[test]
-    fn matvec_equals_dense_sum_on_any_length_with_k_star() {
-        // ny = 7: the circulant has length 12 (not a power of two); a
-        // general-route wedge, so K_* enters every block.
-        let mut scene = Scene::table1(Face::Clamped, 0.0);
-        scene.alpha = 1.4;
-        let grid = Grid::new(0.5, 1.0 / 3.0).unwrap();
-        assert_eq!((grid.nx, grid.ny), (4, 7));
-        let op = Operator::new(&scene, &grid, Par::Seq).unwrap();
+    /// The product, every entry, the diagonal and `||C||_inf` against the dense `C`.
+    fn check_against_dense(scene: &Scene, grid: &Grid, tol: f64) {
+        let op = Operator::new(scene, grid, Par::Seq).unwrap();
         let n = grid.len();
+        let c = dense(scene, grid);
         let q: Vec<f64> = (0..n).map(|p| ((p * 5 % 11) as f64 - 4.0) / 3.0).collect();
         let fast = op.mul(&q, Par::Seq);
         let mut norm: f64 = 0.0;
         for p in 0..n {
-            let slow: f64 = (0..n).map(|s| op.entry(p, s) * q[s]).sum();
-            assert!((fast[p] - slow).abs() < 1e-13 * (1.0 + slow.abs()), "{p}");
-            norm = norm.max((0..n).map(|s| op.entry(p, s).abs()).sum());
+            let row = &c[p * n..(p + 1) * n];
+            let slow: f64 = row.iter().zip(&q).map(|(c, q)| c * q).sum();
+            let scale: f64 = row.iter().zip(&q).map(|(c, q)| (c * q).abs()).sum();
+            assert!(
+                (fast[p] - slow).abs() <= tol * scale,
+                "p {p}: {} vs {slow}",
+                fast[p]
+            );
+            for s in 0..n {
+                assert!(
+                    (op.entry(p, s) - row[s]).abs() <= tol * row[s].abs(),
+                    "{p} {s}"
+                );
+            }
+            assert!((op.diag(p) - row[p]).abs() <= tol * row[p]);
+            norm = norm.max(row.iter().map(|c| c.abs()).sum());
         }
-        assert!((op.norm_inf() - norm).abs() < 1e-14 * norm);
-        let par = Operator::new(&scene, &grid, Par::Rayon).unwrap();
+        assert!((op.norm_inf() - norm).abs() <= tol * norm);
+        let par = Operator::new(scene, grid, Par::Rayon).unwrap();
         assert_eq!(par.mul(&q, Par::Rayon), fast);
+        assert_eq!(op.mul(&q, Par::Rayon), fast);
+    }
+
+    #[test]
+    fn half_space_matvec_equals_dense_sum() {
+        // 2-D circulant only; nx = 5, ny = 9: periods 8 x 16, and nx = 4,
+        // ny = 7: periods 6 x 12 (not powers of two); a rectangle off centre.
+        let mut scene = Scene::table1(Face::Sliding, 0.0);
+        scene.lam = f64::INFINITY;
+        check_against_dense(&scene, &Grid::new(0.5, 0.25).unwrap(), 1e-13);
+        check_against_dense(&scene, &Grid::new(0.5, 1.0 / 3.0).unwrap(), 1e-13);
+        let r = crate::grid::Rectangle {
+            x_lo: -0.25,
+            x_hi: 1.0,
+            y_half: 0.75,
+        };
+        check_against_dense(&scene, &Grid::on(&r, 0.125).unwrap(), 1e-13);
+    }
+
+    #[test]
+    fn matvec_equals_dense_sum_with_k_star() {
+        // The mirror wedge (closed form) and a general-route wedge, so K_*
+        // enters every block; ny = 7 gives a period 12.
+        let mirror = Scene::table1(Face::Sliding, 0.0);
+        check_against_dense(&mirror, &Grid::new(0.5, 0.25).unwrap(), 1e-13);
+        let mut scene = Scene::table1(Face::Clamped, 0.0);
+        scene.alpha = 1.4;
+        check_against_dense(&scene, &Grid::new(0.5, 1.0 / 3.0).unwrap(), 1e-13);
+        // symmetric, mirror term included
+        let grid = Grid::new(0.5, 0.25).unwrap();
+        let op = Operator::new(&mirror, &grid, Par::Seq).unwrap();
+        let (x, y) = (&grid.x, &grid.y);
+        let (p, s) = (2 * grid.nx + 1, 5 * grid.nx + 4);
+        let image = grid.h * grid.h / ((2.0 + x[1] + x[4]).powi(2) + (y[2] - y[5]).powi(2)).sqrt();
+        let r = grid.h * rect_integral(2.5, 3.5, 2.5, 3.5);
+        assert!((op.entry(p, s) - op.entry(s, p)).abs() < 1e-15);
+        assert!((op.entry(p, s) - r - image).abs() < 1e-14);
     }
 
     #[test]
     fn too_large_grids_are_refused() {
-        for h in [1.0 / 512.0, 1.0 / 2048.0, 1e-12] {
+        for h in [1.0 / 1024.0, 1.0 / 2048.0, 1e-12] {
             assert!(matches!(
                 Grid::new(0.5, h),
                 Err(SolverError::TooLarge { budget, .. }) if budget == memory::MEMORY_BUDGET
             ));
         }
-        let fits = Grid::new(0.5, 1.0 / 256.0).unwrap();
+        let fits = Grid::new(0.5, 1.0 / 512.0).unwrap();
         assert!(Operator::bytes_needed(&fits) <= memory::MEMORY_BUDGET);
     }
 }
