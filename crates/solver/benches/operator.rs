@@ -1,6 +1,7 @@
 //! The influence operator: one matvec `C q` and the assembly of `C`
-//! (blocks and their spectra; the half-space, so no `K_*` table is timed),
-//! on the Table 1 rectangle `|x| <= 0.5, |y| <= 1` at `h = 1/32 ... 1/128`.
+//! (`C_R` and its 2-D spectrum; the half-space, so no `K_*` table is timed),
+//! on the Table 1 rectangle `|x| <= 0.5, |y| <= 1` at `h = 1/32 ... 1/256`;
+//! and the matvec of the bare clamped Table 1 scene (with its `K_*` part).
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
 use wedgecontact_solver::grid::Grid;
@@ -14,10 +15,19 @@ fn half_space() -> Scene {
 }
 
 fn matvec(c: &mut Criterion) {
-    let scene = half_space();
-    let mut g = c.benchmark_group("operator_apply");
+    apply_group(c, "operator_apply", half_space(), &[32, 64, 128, 256]);
+    apply_group(
+        c,
+        "operator_apply_clamped",
+        Scene::table1(Face::Clamped, 0.0),
+        &[64, 128],
+    );
+}
+
+fn apply_group(c: &mut Criterion, name: &str, scene: Scene, ks: &[usize]) {
+    let mut g = c.benchmark_group(name);
     g.sample_size(20);
-    for k in [32, 64, 128] {
+    for &k in ks {
         let grid = Grid::new(0.5, 1.0 / k as f64).unwrap();
         let op = Operator::new(&scene, &grid, Par::Seq).unwrap();
         let q: Vec<f64> = (0..grid.len()).map(|p| (p % 7) as f64 / 7.0).collect();

@@ -16,7 +16,9 @@
 //! - `C_*` is not Toeplitz in x: per frequency `f` along y a dense `nx x nx`
 //!   block `hat T_f`, `nx^2 ny` values (the `K_*` table transformed in place,
 //!   so the table and its spectra are never held together), `O(nx^2 ny)` per
-//!   product. It is what a [`KernelCache`] keeps.
+//!   product. It is what a [`KernelCache`] keeps. `C_R` is added into these
+//!   blocks (free, as they are dense anyway), so a wedge with `K_*` needs no
+//!   2-D FFT.
 //!
 //! The spectra of `q` are stored frequency-major so each product runs over
 //! contiguous memory.
@@ -34,15 +36,16 @@ use crate::grid::Grid;
 use crate::memory;
 use crate::scene::Scene;
 
-/// The `K_*` part of an operator on one grid, in the frequency domain along
-/// y: a pure function of the wedge and the grid, kept in a [`KernelCache`]
-/// (scenes differing only in coating or load, and repeated grids, share it).
+/// The blocks `T_m = C_R + C_*` of an operator with `K_*` on one grid, in
+/// the frequency domain along y: a pure function of the wedge and the grid,
+/// kept in a [`KernelCache`] (scenes differing only in coating or load, and
+/// repeated grids, share it).
 #[derive(Debug)]
 pub(crate) struct KStarPart {
-    /// `h^2` times the circulant eigenvalues of `K_*` along y, `hat T_f[i][k]`
+    /// The circulant eigenvalues of `C_R + h^2 K_*` along y, `hat T_f[i][k]`
     /// at `(i * ny + f) * nx + k` (`ny` bins: the period is `2 ny - 2`).
     hat: Vec<f64>,
-    /// `h^2 K_*(r_i, r_i, 0)`.
+    /// The diagonal `C_R(0, 0) + h^2 K_*(r_i, r_i, 0)`.
     diag: Vec<f64>,
     /// `sum_k |C_R + C_*|` of block `m` on line `i`, at `i * ny + m`.
     abs_sums: Vec<f64>,
@@ -55,7 +58,7 @@ impl KStarPart {
     }
 
     /// Transform `table` (on the grid's radii and `dz = m h`) in place into
-    /// its spectra along y; `cr` gives `C_R` for the absolute row sums.
+    /// the spectra of `C_R + h^2 K_*` along y (`cr` gives `C_R`).
     fn new(table: KStarTable, cr: &[f64], grid: &Grid, fy: &Fft, par: Par) -> KStarPart {
         let (nx, ny, h2) = (grid.nx, grid.ny, grid.h * grid.h);
         debug_assert_eq!((table.radii.len(), table.dz.len()), (nx, ny));
@@ -64,7 +67,7 @@ impl KStarPart {
         let mut abs_sums = vec![0.0; nx * ny];
         let mut diag = vec![0.0; nx];
         for (i, d) in diag.iter_mut().enumerate() {
-            *d = h2 * hat[(i * nx + i) * ny];
+            *d = cr[0] + h2 * hat[(i * nx + i) * ny];
         }
         // Slab i holds [k][m]: per k, the row sums and the even extension's
         // spectrum (ny real bins), written frequency-major [f][k] via `tmp`.
@@ -73,8 +76,8 @@ impl KStarPart {
                 let row = &s[k * ny..(k + 1) * ny];
                 w.x.fill(0.0);
                 for m in 0..ny {
-                    let t = h2 * row[m];
-                    sums[m] += (cr[m * nx + i.abs_diff(k)] + t).abs();
+                    let t = cr[m * nx + i.abs_diff(k)] + h2 * row[m];
+                    sums[m] += t.abs();
                     w.x[m] = t;
                     if m > 0 {
                         w.x[l - m] = t;
@@ -109,8 +112,8 @@ impl KStarPart {
         }
     }
 
-    /// `h^2 K_*` at lines `(i, k)`, `m` rows apart, from the spectra: the
-    /// inverse of the even extension's real DFT (`O(ny)`).
+    /// `T_m[i][k]` from the spectra: the inverse of the even extension's
+    /// real DFT (`O(ny)`).
     fn value(&self, nx: usize, ny: usize, i: usize, k: usize, m: usize) -> f64 {
         let l = (2 * ny - 2) as f64;
         let at = |f: usize| self.hat[(i * ny + f) * nx + k];
@@ -208,9 +211,10 @@ pub struct Operator {
     /// `C_R` of a cell at offset `(a h, b h)`, at `b * nx + a`.
     cr: Vec<f64>,
     /// Real 2-D spectrum of `C_R`'s even extension, divided by the period in
-    /// x: bin `(f, g)` (f along y, g along x) at `f * nx + g`.
+    /// x: bin `(f, g)` (f along y, g along x) at `f * nx + g`; empty when
+    /// `kstar` holds `C_R` too.
     cr_hat: Vec<f64>,
-    /// `K_*` on the grid, `None` where it is not used.
+    /// The blocks with `K_*` on the grid, `None` where `K_*` is not used.
     kstar: Option<Arc<KStarPart>>,
     /// Real FFTs along y (period `2 ny - 2`) and along x (`2 nx - 2`).
     fy: Fft,
@@ -298,7 +302,9 @@ impl Operator {
             kernel_seconds,
             assembly_seconds: 0.0,
         };
-        op.cr_hat = op.cr_spectrum(par);
+        if op.kstar.is_none() {
+            op.cr_hat = op.cr_spectrum(par);
+        }
         op.norm_inf = op.row_sum_max(par);
         op.assembly_seconds = t0.elapsed().as_secs_f64() - kernel_seconds;
         Ok(op)
@@ -375,20 +381,17 @@ impl Operator {
         let (nx, ny) = (self.grid.nx, self.grid.ny);
         let (i, j, k, l) = (p % nx, p / nx, q % nx, q / nx);
         let m = j.abs_diff(l);
-        let star = self.kstar.as_ref().map_or(0.0, |t| {
-            if m == 0 && i == k {
-                t.diag[i]
-            } else {
-                t.value(nx, ny, i, k, m)
-            }
-        });
-        self.cr[m * nx + i.abs_diff(k)] + star
+        match &self.kstar {
+            Some(t) if m == 0 && i == k => t.diag[i],
+            Some(t) => t.value(nx, ny, i, k, m),
+            None => self.cr[m * nx + i.abs_diff(k)],
+        }
     }
 
     /// Diagonal entry at node `p`.
     pub fn diag(&self, p: usize) -> f64 {
         let i = p % self.grid.nx;
-        self.cr[0] + self.kstar.as_ref().map_or(0.0, |t| t.diag[i])
+        self.kstar.as_ref().map_or(self.cr[0], |t| t.diag[i])
     }
 
     /// Largest absolute row sum `||C||_inf`.
@@ -421,9 +424,9 @@ impl Operator {
             }
         }
         drop(cols);
-        // C_R per bin f: the circulant along x, on the real and imaginary
-        // parts separately (its spectrum is real); [f][re | im][i].
-        let mut yr = vec![0.0; ny * 2 * nx];
+        // Without K_*, C_R per bin f: the circulant along x, on the real and
+        // imaginary parts separately (its spectrum is real); [f][re | im][i].
+        let mut yr = vec![0.0; if self.kstar.is_none() { ny * 2 * nx } else { 0 }];
         chunks_fft(par, &self.fx, &mut yr, 2 * nx, |w, f, out| {
             let c = &self.cr_hat[f * nx..(f + 1) * nx];
             for (part, src) in [&sre, &sim].into_iter().enumerate() {
@@ -437,18 +440,19 @@ impl Operator {
                 out[part * nx..(part + 1) * nx].copy_from_slice(&w.x[..nx]);
             }
         });
-        // Per line i: Y_f = (C_R Q)_f[i] + sum_k hat T_f[i][k] Q_f[k], then back to y.
+        // Per line i: Y_f = sum_k hat T_f[i][k] Q_f[k] (or the C_R product
+        // above), then back to y.
         let mut lines = vec![0.0; nx * ny];
         chunks_fft(par, &self.fy, &mut lines, ny, |w, i, line| {
             for f in 0..ny {
-                let (mut re, mut im) = (yr[f * 2 * nx + i], yr[f * 2 * nx + nx + i]);
-                if let Some(t) = &self.kstar {
-                    let t = &t.hat[(i * ny + f) * nx..(i * ny + f + 1) * nx];
-                    let s = f * nx..(f + 1) * nx;
-                    re += dot(t, &sre[s.clone()]);
-                    im += dot(t, &sim[s]);
-                }
-                w.spec[f] = C64::new(re, im);
+                w.spec[f] = match &self.kstar {
+                    Some(t) => {
+                        let t = &t.hat[(i * ny + f) * nx..(i * ny + f + 1) * nx];
+                        let s = f * nx..(f + 1) * nx;
+                        C64::new(dot(t, &sre[s.clone()]), dot(t, &sim[s]))
+                    }
+                    None => C64::new(yr[f * 2 * nx + i], yr[f * 2 * nx + nx + i]),
+                };
             }
             self.fy.inverse(w);
             for j in 0..ny {
