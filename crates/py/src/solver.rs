@@ -141,6 +141,7 @@ fn options(
         par: Par::Rayon,
         domain: domain.map_or(Ok(defaults.domain), domain_arg)?,
         cancel: None,
+        cache: crate::cache::DEFAULT.clone(),
     })
 }
 
