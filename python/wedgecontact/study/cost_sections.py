@@ -12,6 +12,7 @@ from typing import Any, Dict, Optional
 
 import numpy as np
 
+from .._core import operator_bytes
 from .._solver import Scene, solve
 from .checks import (
     _rect_integral,
@@ -46,12 +47,6 @@ def _rss_child(code: str) -> Optional[float]:
         return None
 
 
-def _bytes_for(nx: int, ny: int) -> float:
-    """The solver's memory estimate of its operator (crates/solver/src/operator.rs, bytes_for)."""
-    L = 2.0 ** math.ceil(math.log2(2 * ny - 1))
-    return 8.0 * nx * nx * (2 * ny + L / 2 + 1) + 64.0 * nx * ny
-
-
 def scaling_section(out: str, quick: bool, prog: _Progress) -> Dict[str, Any]:
     """Chart 5: time and memory vs nodes (log-log) with fitted exponents."""
     prog.set("scaling")
@@ -82,7 +77,7 @@ def scaling_section(out: str, quick: bool, prog: _Progress) -> Dict[str, Any]:
                     "assembly": sol.timings["kernel"] + sol.timings["assembly"],
                     "kernel": sol.timings["kernel"],
                     "iteration": sol.timings["iteration"],
-                    "estimate_mib": _bytes_for(sol.x.size, sol.y.size) / 2**20,
+                    "estimate_mib": operator_bytes(sol.x.size, sol.y.size) / 2**20,
                     "peak_rss_mib": rss,
                 }
             )
