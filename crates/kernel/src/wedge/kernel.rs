@@ -9,7 +9,7 @@ use super::conical::ConicalPart;
 use super::face::{Face, Mode};
 use super::fredholm::PsiPart;
 use super::proxy;
-use super::sgrid::{bessel_rows, Rows, SGrid};
+use super::sgrid::{bessel_rows, dot, Rows, SGrid, S_BLOCK};
 use crate::error::{check, KernelError, Result};
 use crate::par::{fill, Par};
 use rayon::prelude::*;
@@ -314,24 +314,47 @@ impl Wedge {
         let dz_max = dz.iter().fold(0.0f64, |a, d| a.max(d.abs()));
         let sg = SGrid::new(sum_min, dz_max, rate, self.options.tol, psi.u_max);
         let rows = self.tables(psi, &sg, radii, par);
-        // cos(dz_l s_k) w_k, shared by every pair.
-        let ns = sg.len();
-        let cw: Vec<f64> = (0..m)
-            .flat_map(|l| (0..ns).map(move |k| (l, k)))
-            .map(|(l, k)| sg.weight(k) * (dz[l] * sg.node(k)).cos())
-            .collect();
-        let work = |(ij, chunk): (usize, &mut [f64])| {
-            let (a, b) = (&rows[ij / n], &rows[ij % n]);
-            let g: Vec<f64> = (0..ns).map(|k| a.dot_bq(b, k)).collect();
-            for (l, v) in chunk.iter_mut().enumerate() {
-                let c = &cw[l * ns..(l + 1) * ns];
-                *v += c.iter().zip(&g).map(|(c, g)| c * g).sum::<f64>();
+        let (ns, np) = (sg.len(), n * n);
+        // Blocks of S_BLOCK s-nodes: first G(s_k) for every pair, node by node
+        // (the rows of all radii at one node stay in cache; pair by pair over
+        // all nodes streamed them from memory for each pair), then the cosine
+        // sums of the block. Same arithmetic as the pointwise path
+        // (`Rows::dot_bq`, `SGrid::integrate`), so the two agree bit for bit.
+        let kb = S_BLOCK.min(ns);
+        let mut g = vec![0.0; np * kb];
+        let mut c = vec![0.0; m * kb];
+        let mut acc = vec![0.0; np * m];
+        for k0 in (0..ns).step_by(kb) {
+            let len = kb.min(ns - k0);
+            let node = |q: usize| -> Vec<f64> {
+                (0..np)
+                    .map(|p| rows[p / n].dot_bq(&rows[p % n], k0 + q))
+                    .collect()
+            };
+            let gks: Vec<Vec<f64>> = match par {
+                Par::Seq => (0..len).map(node).collect(),
+                Par::Rayon => (0..len).into_par_iter().map(node).collect(),
+            };
+            for (q, gk) in gks.iter().enumerate() {
+                for (p, v) in gk.iter().enumerate() {
+                    g[p * kb + q] = *v;
+                }
             }
-        };
-        match par {
-            Par::Seq => values.chunks_mut(m).enumerate().for_each(work),
-            Par::Rayon => values.par_chunks_mut(m).enumerate().for_each(work),
+            for l in 0..m {
+                sg.cos_weights(k0, dz[l], &mut c[l * kb..l * kb + len]);
+            }
+            let (g, c) = (&g, &c);
+            let cosines = |(p, out): (usize, &mut [f64])| {
+                for (l, o) in out.iter_mut().enumerate() {
+                    *o += dot(&c[l * kb..l * kb + len], &g[p * kb..p * kb + len]);
+                }
+            };
+            match par {
+                Par::Seq => acc.chunks_mut(m).enumerate().for_each(cosines),
+                Par::Rayon => acc.par_chunks_mut(m).enumerate().for_each(cosines),
+            }
         }
+        values.iter_mut().zip(&acc).for_each(|(v, a)| *v += a);
     }
 }
 

@@ -4,7 +4,7 @@
 //!
 //! | region | method |
 //! |---|---|
-//! | `u >= U_MIN`, `0 < x <= X_MAX` | this file |
+//! | `u >= U_MIN` and `0 < x <= X_MAX`, or `x <= u` and `x^2 <= 16 u` ([`covers`]) | this file |
 //! | elsewhere | `crate::bessel::k_imag_scaled_unchecked` |
 //!
 //! Formula (DLMF 10.27.3, 10.25.2 with `nu = i u`):
@@ -17,7 +17,12 @@
 //! phase of size `u ln u`. Both factors are bounded by `A_u` (the envelope
 //! `sqrt(2 pi / u)`), there is no cancellation for `u >= 1` (for small `u`,
 //! `A_u ~ 1/u` and the `Im` cancels: left to the general routine), and for
-//! `x <= 1` the series terms fall below 1e-17 within 9 terms. The phase
+//! `x <= 1` the series terms fall below 1e-17 within 9 terms. Below the turning
+//! point (`x <= u`) with `x^2 <= 16 u` the term ratio is about `-i x^2 / (4 k u)`:
+//! the terms peak near `e^{x^2 / (4u)} <= e^4` while the sum stays of order one,
+//! so at most ~1e-14 of the envelope is lost to cancellation, within ~35 terms.
+//! On thin wedges (orders up to `u ~ 12 / alpha`) this moves most of the rows'
+//! evaluations at `x > 1` off the general routine. The phase
 //! `u ln(x/2)` is rounded in double precision (the general routine keeps it in
 //! double-double): error relative to the envelope ~`1e-16 u (|ln(x/2)| + ln u)`,
 //! measured 1.3e-12 at `u = 300, x = 1e-12`, against `crate::bessel` in the
@@ -30,6 +35,12 @@ use std::f64::consts::PI;
 pub(crate) const U_MIN: f64 = 1.0;
 /// Largest argument handled here.
 pub(crate) const X_MAX: f64 = 1.0;
+
+/// True where [`Order::eval`] is used for `K~_{iu}(x)` (`u >= U_MIN`).
+#[inline]
+pub(crate) fn covers(u: f64, x: f64) -> bool {
+    x <= X_MAX || (x <= u && x * x <= 16.0 * u)
+}
 
 /// `arg Gamma(1 + i u)` (the continuous branch, 0 at `u = 0`).
 pub(crate) fn arg_gamma_1_plus_iu(u: f64) -> f64 {
@@ -79,7 +90,7 @@ impl Order {
         }
     }
 
-    /// `K~_{iu}(x)` for `0 < x <= X_MAX` (and `u >= U_MIN`), `ln_half_x = ln(x / 2)`.
+    /// `K~_{iu}(x)` where [`covers`]`(u, x)` (and `u >= U_MIN`), `ln_half_x = ln(x / 2)`.
     #[inline]
     pub(crate) fn eval(&self, x: f64, ln_half_x: f64) -> f64 {
         let w = 0.25 * x * x;
@@ -115,15 +126,20 @@ mod tests {
         for iu in 0..60 {
             let u = U_MIN + 5.0 * iu as f64 + 0.37 * (iu % 7) as f64;
             let o = Order::new(u);
-            for ix in 0..80 {
-                let x = X_MAX * 10f64.powf(-12.0 * ix as f64 / 79.0);
+            // x from 1e-12 up to the edge of the region, 4 sqrt(u) or u.
+            let x_top = X_MAX.max(u.min(4.0 * u.sqrt()) * (1.0 - 1e-12));
+            for ix in 0..120 {
+                let x = x_top * 10f64.powf(-(12.0 + x_top.log10()) * ix as f64 / 119.0);
+                assert!(covers(u, x));
                 let a = o.eval(x, (0.5 * x).ln());
                 let b = k_imag_scaled_unchecked(u, x);
                 // Error relative to the envelope sqrt(2 pi) / (u^2 - x^2)^{1/4}.
                 let env = (2.0 * PI).sqrt() / (u * u - x * x).max(1.0).powf(0.25);
                 // The phase u ln(x/2) - arg Gamma(1 + iu) is rounded in double:
-                // ~1e-16 u (|ln(x/2)| + ln u + 1) absolute.
-                let allowed = 1e-14 + 6e-16 * u * ((0.5 * x).ln().abs() + u.ln() + 1.0);
+                // ~1e-16 u (|ln(x/2)| + ln u + 1) absolute; the terms peak
+                // near e^{x^2/(4u)} (at most e^4) of the sum.
+                let peak = (0.25 * x * x / u).exp().max(1.0);
+                let allowed = (1e-14 + 6e-16 * u * ((0.5 * x).ln().abs() + u.ln() + 1.0)) * peak;
                 let e = (a - b).abs() / env / allowed;
                 if e > worst {
                     worst = e;

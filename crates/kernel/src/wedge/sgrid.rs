@@ -13,6 +13,11 @@
 use super::fredholm::PsiPart;
 use super::kseries::{self, Order};
 use crate::bessel::k_imag_scaled_unchecked;
+use faer::linalg::matmul::matmul;
+use faer::{Accum, MatMut, MatRef};
+
+/// Nodes per block of the `s` sums (grid and pointwise paths alike).
+pub(crate) const S_BLOCK: usize = 128;
 
 /// Trapezoid nodes `s_k = e^{t_k}` with weights `h s_k`.
 #[derive(Debug, Clone)]
@@ -50,18 +55,31 @@ impl SGrid {
     pub(crate) fn len(&self) -> usize {
         self.s.len()
     }
+    #[cfg(test)]
     pub(crate) fn node(&self, k: usize) -> f64 {
         self.s[k]
     }
-    pub(crate) fn weight(&self, k: usize) -> f64 {
-        self.w[k]
+
+    /// `out[q] = w_k cos(dz s_k)` for `k = k0 + q`.
+    pub(crate) fn cos_weights(&self, k0: usize, dz: f64, out: &mut [f64]) {
+        for (q, o) in out.iter_mut().enumerate() {
+            let k = k0 + q;
+            *o = self.w[k] * (dz * self.s[k]).cos();
+        }
     }
 
-    /// `Int_0^inf G(s) cos(dz s) ds` for `G` given at the nodes.
+    /// `Int_0^inf G(s) cos(dz s) ds` for `G` given at the nodes: partial sums
+    /// over blocks of `S_BLOCK` nodes (the grid path sums in the same order).
     pub(crate) fn integrate(&self, g: impl Fn(usize) -> f64, dz: f64) -> f64 {
-        (0..self.len())
-            .map(|k| self.w[k] * (dz * self.s[k]).cos() * g(k))
-            .sum()
+        let mut acc = 0.0;
+        let mut c = vec![0.0; S_BLOCK.min(self.len())];
+        for k0 in (0..self.len()).step_by(S_BLOCK) {
+            let len = S_BLOCK.min(self.len() - k0);
+            self.cos_weights(k0, dz, &mut c[..len]);
+            let gv: Vec<f64> = (k0..k0 + len).map(&g).collect();
+            acc += dot(&c[..len], &gv);
+        }
+        acc
     }
 }
 
@@ -78,16 +96,35 @@ impl Rows {
     #[inline]
     pub(crate) fn dot_bq(&self, other: &Rows, k: usize) -> f64 {
         let n = self.n;
-        let (a, y) = (&self.b[k * n..(k + 1) * n], &other.y[k * n..(k + 1) * n]);
-        a.iter().zip(y).map(|(a, y)| a * y).sum()
+        dot(&self.b[k * n..(k + 1) * n], &other.y[k * n..(k + 1) * n])
     }
+}
+
+/// `sum a_i b_i` with four independent partial sums (a single running sum is
+/// bound by the latency of one add per term); a fixed order, so deterministic.
+#[inline]
+pub(crate) fn dot(a: &[f64], b: &[f64]) -> f64 {
+    let (ca, cb) = (a.chunks_exact(4), b.chunks_exact(4));
+    let tail: f64 = ca
+        .remainder()
+        .iter()
+        .zip(cb.remainder())
+        .map(|(x, y)| x * y)
+        .sum();
+    let mut acc = [0.0f64; 4];
+    for (x, y) in ca.zip(cb) {
+        for l in 0..4 {
+            acc[l] += x[l] * y[l];
+        }
+    }
+    (acc[0] + acc[1]) + (acc[2] + acc[3]) + tail
 }
 
 /// Bessel table and its image under `Q` for one radius.
 pub(crate) fn bessel_rows(psi: &PsiPart, sg: &SGrid, rho: f64) -> Rows {
     let n = psi.u.len();
     let mut b = vec![0.0; n * sg.len()];
-    // Orders u >= U_MIN at x <= X_MAX: the series with its phase split off.
+    // Orders u >= U_MIN where `kseries::covers`: the series with its phase split off.
     let orders: Vec<Option<Order>> = psi
         .u
         .iter()
@@ -95,32 +132,30 @@ pub(crate) fn bessel_rows(psi: &PsiPart, sg: &SGrid, rho: f64) -> Rows {
         .collect();
     for k in 0..sg.len() {
         let x = sg.s[k] * rho;
-        if x <= kseries::X_MAX {
-            let ln_half_x = (0.5 * x).ln();
-            for (i, (&u, o)) in psi.u.iter().zip(&orders).enumerate() {
-                b[k * n + i] = match o {
-                    Some(o) => o.eval(x, ln_half_x),
-                    None => k_imag_scaled_unchecked(u, x),
-                };
-            }
-            continue;
-        }
-        for (i, &u) in psi.u.iter().enumerate() {
+        let ln_half_x = (0.5 * x).ln();
+        for (i, (&u, o)) in psi.u.iter().zip(&orders).enumerate() {
             // Past the turning point |K~_{iu}(x)| <= e^{-phi}, phi = sqrt(x^2 - u^2)
             // - u acos(u / x): below e^{-60} it is left at 0 (no Bessel call).
-            let past = x > u && (x * x - u * u).sqrt() - u * (u / x).acos() > 60.0;
-            if !past {
-                b[k * n + i] = k_imag_scaled_unchecked(u, x);
-            }
+            b[k * n + i] = match o {
+                Some(o) if kseries::covers(u, x) => o.eval(x, ln_half_x),
+                _ if x > u && (x * x - u * u).sqrt() - u * (u / x).acos() > 60.0 => 0.0,
+                _ => k_imag_scaled_unchecked(u, x),
+            };
         }
     }
-    let mut y = vec![0.0; n * sg.len()];
-    for k in 0..sg.len() {
-        let bk = &b[k * n..(k + 1) * n];
-        for i in 0..n {
-            let qi = &psi.q[i * n..(i + 1) * n];
-            y[k * n + i] = qi.iter().zip(bk).map(|(q, b)| q * b).sum();
-        }
-    }
+    // y[k] = Q b[k] for every node at once: Y = B Q^T, one matrix product
+    // (serial: the callers parallelise over radii, and a fixed schedule keeps
+    // the bits independent of the thread count). The row-by-row loop was 60 %
+    // of a thin-wedge grid (n = 500 orders at alpha = 0.1).
+    let ns = sg.len();
+    let mut y = vec![0.0; n * ns];
+    matmul(
+        MatMut::from_row_major_slice_mut(&mut y, ns, n),
+        Accum::Replace,
+        MatRef::from_row_major_slice(&b, ns, n),
+        MatRef::from_row_major_slice(&psi.q, n, n).transpose(),
+        1.0,
+        faer::Par::Seq,
+    );
     Rows { n, b, y }
 }
