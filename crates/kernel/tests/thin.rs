@@ -1,6 +1,7 @@
-//! `K_*` on thin wedges (down to `ALPHA_MIN`, `FREE_ALPHA_MIN`) and beside the
+//! `K_*` on thin wedges (down to `ALPHA_MIN`, `FREE_ALPHA_MIN`), beside the
 //! special apertures where a layer of width `~|sin b|` or `~|cos b|` forms in
-//! the `t`-integral of the Fredholm kernel.
+//! the `t`-integral of the Fredholm kernel, and near the edge (radii ~0.01
+//! against `dz ~ 2`, where the `s`-quadrature switches to the softplus map).
 
 use std::f64::consts::PI;
 use wedgecontact_kernel::wedge::{Face, Wedge, WedgeOptions};
@@ -8,11 +9,14 @@ use wedgecontact_kernel::Par;
 
 /// The points of the self-convergence table: `r` close to `x` with small
 /// `dz` is where a truncated `s` or `u` range shows first.
-const POINTS: [(f64, f64, f64); 4] = [
+/// `dz = 4 r` at `(0.5, 0.5, 2)`: where the log map in `s` lost its tolerance
+/// (high orders against the growth of `cos(dz s)` in its strip).
+const POINTS: [(f64, f64, f64); 5] = [
     (1.0, 1.0, 0.0),
     (0.5, 0.5, 0.2),
     (1.2, 0.8, 1.0),
     (0.6, 1.4, 0.3),
+    (0.5, 0.5, 2.0),
 ];
 
 fn values(face: Face, alpha: f64, tol: f64, pts: &[(f64, f64, f64)]) -> Vec<f64> {
@@ -36,7 +40,8 @@ fn scaled_gap(a: &[f64], b: &[f64], pts: &[(f64, f64, f64)]) -> f64 {
 fn self_convergence_in_tol_on_thin_wedges() {
     // Default tol (1e-10) against 1e-12: the promise is 1e-8 relative to
     // 1/(r + x); measured ~1.5e-10 (before the s-range followed the largest
-    // order u, 6e-4 at alpha = 0.2, clamped).
+    // order u, 6e-4 at alpha = 0.2, clamped; with the log map in s, 3.8e-8 at
+    // (0.5, 0.5, 2), clamped 0.1, and 1.2e-7, clamped 0.5).
     let cases = [
         (Face::Sliding, 0.1),
         (Face::Sliding, 0.3),
@@ -154,4 +159,49 @@ fn continuous_across_the_former_limits() {
         let gap = scaled_gap(&new, &old, &pts);
         assert!(gap < 1e-9, "{face} {alpha}: {gap:e} ({new:?} vs {old:?})");
     }
+}
+
+#[test]
+fn near_the_edge_the_softplus_map_agrees_with_the_log_map() {
+    // Radii 0.01-0.05 with dz up to 2: the softplus map (~1,600 s-nodes at
+    // 90 degrees) against its own tol 1e-12, and against the log map
+    // (~17,600 nodes) where that one converges (the wide apertures; at
+    // alpha = 0.3, B, it is off by 3e-7 at (0.015, 0.012, 2) and moves by 1e-6
+    // between its tol 1e-10, 1e-12 and 1e-13, while the softplus map stays
+    // within 2e-10). Previous route at tol 1e-12 (B at 90 degrees, nu = 0.3),
+    // (0.01, 0.01, 0): -59.37939503504481 = 100 K_*(1, 1, 0) (homogeneity).
+    let pts = [
+        (0.01, 0.01, 0.0),
+        (0.01, 0.3, 0.5),
+        (0.02, 0.05, 1.9),
+        (0.01, 1.0, 0.1),
+        (0.015, 0.012, 2.0),
+    ];
+    let (r, x, dz): (Vec<f64>, Vec<f64>, Vec<f64>) = (
+        pts.iter().map(|p| p.0).collect(),
+        pts.iter().map(|p| p.1).collect(),
+        pts.iter().map(|p| p.2).collect(),
+    );
+    for (face, alpha, log_converges) in [
+        (Face::Clamped, PI / 2.0, true),
+        (Face::Free, PI / 2.0, true),
+        (Face::Sliding, 1.2, true),
+        (Face::Clamped, 0.3, false),
+    ] {
+        let w = Wedge::new(alpha, 0.3, face).unwrap();
+        let new = w.k_star_batch(&r, &x, &dz, Par::Rayon).unwrap();
+        let fine = values(face, alpha, 1e-12, &pts);
+        let g_fine = scaled_gap(&new, &fine, &pts);
+        assert!(g_fine < 1e-9, "{face} {alpha}: {g_fine:e}");
+        let log = w.clone().with_log_s_map();
+        assert!(w.s_nodes(&r, &dz) * 4 < log.s_nodes(&r, &dz));
+        if log_converges {
+            let old = log.k_star_batch(&r, &x, &dz, Par::Rayon).unwrap();
+            let g_old = scaled_gap(&new, &old, &pts);
+            assert!(g_old < 1e-9, "{face} {alpha}: {g_old:e}");
+        }
+    }
+    let w = Wedge::new(PI / 2.0, 0.3, Face::Clamped).unwrap();
+    let k = w.k_star(0.01, 0.01, 0.0).unwrap();
+    assert!((k + 59.37939503504481).abs() * 0.02 < 1e-9, "{k}");
 }

@@ -73,6 +73,9 @@ pub struct Wedge {
     /// Bessel rows already computed, by (radius, s-grid): refinement levels
     /// and repeated grids (force control, sweeps) reuse them. Shared by clones.
     rows_cache: Arc<Mutex<HashMap<RowsKey, Arc<Rows>>>>,
+    /// Only the `s = e^t` map of the `s`-quadrature (the route before the
+    /// softplus map), for benchmarks and comparisons.
+    log_s_map: bool,
 }
 
 /// `(radius, sum_min, dz_max)` bit patterns: they fix the Bessel rows exactly.
@@ -114,7 +117,20 @@ impl Wedge {
             options,
             route,
             rows_cache: Arc::default(),
+            log_s_map: false,
         })
+    }
+
+    /// The same wedge with the `s`-quadrature restricted to the `s = e^t` map
+    /// (the previous route: many more nodes near the edge), for benchmarks and
+    /// comparisons. Starts an empty row cache.
+    #[doc(hidden)]
+    pub fn with_log_s_map(self) -> Self {
+        Wedge {
+            log_s_map: true,
+            rows_cache: Arc::default(),
+            ..self
+        }
     }
 
     /// Aperture `alpha` (radians).
@@ -165,6 +181,30 @@ impl Wedge {
         }
     }
 
+    /// Number of `s` nodes of the Psi line on a grid of `radii` and `dz` (0 if
+    /// it vanishes), for diagnostics and benchmarks.
+    #[doc(hidden)]
+    pub fn s_nodes(&self, radii: &[f64], dz: &[f64]) -> usize {
+        match &self.route {
+            Route::General {
+                psi: Some(p), rate, ..
+            } if !radii.is_empty() => {
+                let sum_min = 2.0 * radii.iter().cloned().fold(f64::INFINITY, f64::min);
+                let dz_max = dz.iter().fold(0.0f64, |a, d| a.max(d.abs()));
+                SGrid::new(
+                    sum_min,
+                    dz_max,
+                    *rate,
+                    self.options.tol,
+                    p.u_max,
+                    self.log_s_map,
+                )
+                .len()
+            }
+            _ => 0,
+        }
+    }
+
     /// The `u` nodes and the matrix `Q` of the Psi line (None if it vanishes).
     #[doc(hidden)]
     pub fn psi_matrix(&self) -> Option<(&[f64], &[f64])> {
@@ -191,7 +231,14 @@ impl Wedge {
         let pos = |v: f64| radii.binary_search_by(|p| p.total_cmp(&v)).unwrap();
         let sum_min = 2.0 * radii[0];
         let dz_max = dz.iter().fold(0.0f64, |m, d| m.max(d.abs()));
-        let sg = SGrid::new(sum_min, dz_max, *rate, self.options.tol, psi.u_max);
+        let sg = SGrid::new(
+            sum_min,
+            dz_max,
+            *rate,
+            self.options.tol,
+            psi.u_max,
+            self.log_s_map,
+        );
         let rows = self.tables(psi, &sg, &radii, par);
         let t2 = |i: usize| -> f64 {
             let (a, b) = (&rows[pos(r[i])], &rows[pos(x[i])]);
@@ -312,7 +359,14 @@ impl Wedge {
         let (n, m) = (radii.len(), dz.len());
         let sum_min = 2.0 * radii.iter().cloned().fold(f64::INFINITY, f64::min);
         let dz_max = dz.iter().fold(0.0f64, |a, d| a.max(d.abs()));
-        let sg = SGrid::new(sum_min, dz_max, rate, self.options.tol, psi.u_max);
+        let sg = SGrid::new(
+            sum_min,
+            dz_max,
+            rate,
+            self.options.tol,
+            psi.u_max,
+            self.log_s_map,
+        );
         let rows = self.tables(psi, &sg, radii, par);
         let (ns, np) = (sg.len(), n * n);
         // Blocks of S_BLOCK s-nodes: first G(s_k) for every pair, node by node
@@ -520,7 +574,7 @@ mod tests {
         // The u integrand decays like e^{-b u}: to b u = 30 (at least 16), 25 nodes per unit.
         let u_max = (30.0 / modes[0].rate()).max(16.0);
         let (u, wu) = gauss_legendre((25.0 * u_max) as usize, 0.0, u_max);
-        let sg = SGrid::new(r + x, dz, modes[0].rate(), 1e-11, u_max);
+        let sg = SGrid::new(r + x, dz, modes[0].rate(), 1e-11, u_max, false);
         let mut total = 0.0;
         for (&u, &wu) in u.iter().zip(&wu) {
             let wm = if modes.len() == 1 {

@@ -1,25 +1,65 @@
-//! The `s`-quadrature of the Psi line: trapezoid rule in `t = ln s`.
+//! The `s`-quadrature of the Psi line: trapezoid rule in `t = ln s`, or in
+//! `tau` with `s = s1 ln(1 + e^tau)` (logarithmic below `s1`, linear above).
 //!
-//! The integrand `s G(s) cos(dz s)` is analytic in a strip `|Im t| < d` with
-//! `d < atan((r + x)/dz)` (where `cos` starts to outgrow the Bessel decay) and
-//! `d < b/2` (where the log-periodic `K~_{iu}(s x)` at small `s` outgrow the
-//! decay of `Q`), so the rule converges like `e^{-2 pi d / h}`. It decays like
-//! `s` as `s -> 0`; at large `s` a term of order `u` decays only once `s rho`
-//! has passed the turning point `rho s = u` of `K~_{iu}(s rho)`, so the range
-//! ends at `s min(r, x) = u_max + (ln(1/tol) + 3) / 2`, with `u_max` the last
-//! node of the Psi line (on thin wedges `u_max ~ 1/alpha` is far beyond the
-//! `e^{-s (r + x)}` decay of the low orders).
+//! The integrand `s G(s) cos(dz s)` decays like `s` as `s -> 0`; at large `s` a
+//! term of order `u` decays only once `s rho` has passed the turning point
+//! `rho s = u` of `K~_{iu}(s rho)`, so the range ends at
+//! `s min(r, x) = u_max + (ln(1/tol) + 3) / 2`, with `u_max` the last node of
+//! the Psi line (on thin wedges `u_max ~ 1/alpha` is far beyond the
+//! `e^{-s (r + x)}` decay of the low orders). A trapezoid rule converges like
+//! `e^{-2 pi d / h}` for an integrand analytic in the strip `|Im| < d`:
+//!
+//! | map | strip | limited by |
+//! |---|---|---|
+//! | `s = e^t` | `d < b/2`, `d < atan((r + x)/dz)` | log-periodic `K~_{iu}(s x)` at small `s` against the decay of `Q`; `cos(dz s)` outgrowing the Bessel decay at large `s` |
+//! | `s = s1 ln(1 + e^tau)` | `d < b/2` | the same at small `s`; `|Im s| <= s1 d`, so `cos(dz s)` grows by at most `e^{dz s1 d}`, paid for by a smaller step |
+//!
+//! The log map's second bound is not enough: an order `u` does not decay in
+//! `s` until `s rho > u`, where `cos(dz s)` has grown by `e^{dz u sin(d) / rho}`
+//! against the weight `e^{-b u}` of `Q`. On thin wedges (small `b`) at
+//! `dz / rho = 4` this cost the tolerance: 3.8e-8 (B, alpha = 0.1), 1.2e-7
+//! (B, 0.5), 3.7e-8 (A, 0.3) at `(0.5, 0.5, 2)`, tol 1e-10 against 1e-12; the
+//! softplus map, whose strip bounds `|Im s|` outright, gives <= 3e-10 there.
+//! Near the edge (`r + x` small against `dz`) the log map also forces a tiny
+//! step over the whole range (17,600 nodes at `r + x = 0.02`, `dz = 2`),
+//! while the linear tail needs only `~ dz s_max / pi` nodes (1,640 in all).
+//! With `s1 = gamma L / (dz_max d)`, `L = ln(1/tol) + 3`, and the step
+//! `h = 2 pi d / ((1 + gamma) L)`, the error stays `e^{-L}`; [`SGrid::new`]
+//! takes the `gamma` in [`GAMMAS`] that needs the fewest nodes.
 
 use super::fredholm::PsiPart;
 use super::kseries::{self, Order};
 use crate::bessel::k_imag_scaled_unchecked;
 use faer::linalg::matmul::matmul;
 use faer::{Accum, MatMut, MatRef};
+use std::f64::consts::PI;
 
 /// Nodes per block of the `s` sums (grid and pointwise paths alike).
 pub(crate) const S_BLOCK: usize = 128;
 
-/// Trapezoid nodes `s_k = e^{t_k}` with weights `h s_k`.
+/// Values of `gamma` tried for the softplus map (growth `e^{gamma L}` of
+/// `cos(dz s)` in the strip, step smaller by `1 + gamma`).
+const GAMMAS: [f64; 5] = [0.25, 0.5, 1.0, 2.0, 4.0];
+
+/// `ln(1 + e^tau)` without overflow.
+fn softplus(tau: f64) -> f64 {
+    if tau > 0.0 {
+        tau + (-tau).exp().ln_1p()
+    } else {
+        tau.exp().ln_1p()
+    }
+}
+
+/// The inverse of [`softplus`] at `v > 0`: `ln(e^v - 1)`.
+fn inv_softplus(v: f64) -> f64 {
+    if v < 30.0 {
+        v.exp_m1().ln()
+    } else {
+        v + (-(-v).exp()).ln_1p()
+    }
+}
+
+/// Trapezoid nodes `s_k = s(tau_k)` with weights `h s'(tau_k)`.
 #[derive(Debug, Clone)]
 pub(crate) struct SGrid {
     s: Vec<f64>,
@@ -30,18 +70,56 @@ pub(crate) struct SGrid {
 
 impl SGrid {
     /// Nodes for all pairs with `r + x >= sum_min` and `|dz| <= dz_max`,
-    /// for a Psi line with orders up to `u_max`.
-    pub(crate) fn new(sum_min: f64, dz_max: f64, rate: f64, tol: f64, u_max: f64) -> Self {
+    /// for a Psi line with orders up to `u_max` (`log_only`: the `s = e^t` map only).
+    pub(crate) fn new(
+        sum_min: f64,
+        dz_max: f64,
+        rate: f64,
+        tol: f64,
+        u_max: f64,
+        log_only: bool,
+    ) -> Self {
         let lt = (1.0 / tol).ln();
         let t_min = (1e-3 * tol / sum_min).ln();
         let t_max = ((2.0 * u_max + lt + 3.0) / sum_min).ln();
-        let d =
-            (0.8 * (sum_min / dz_max.max(1e-300)).atan()).min(0.4 * rate.min(std::f64::consts::PI));
-        let h = 2.0 * std::f64::consts::PI * d / (lt + 3.0);
-        let n = ((t_max - t_min) / h).ceil() as usize + 1;
-        let h = (t_max - t_min) / (n - 1) as f64;
-        let s: Vec<f64> = (0..n).map(|k| (t_min + k as f64 * h).exp()).collect();
-        let w = s.iter().map(|s| h * s).collect();
+        let d_small = 0.4 * rate.min(PI);
+        let d = (0.8 * (sum_min / dz_max.max(1e-300)).atan()).min(d_small);
+        let h = 2.0 * PI * d / (lt + 3.0);
+        let n_log = ((t_max - t_min) / h).ceil() as usize + 1;
+        // The log map only where dz_max = 0 (then it is the softplus map's
+        // limit) or when asked for (`log_only`, the previous route).
+        // The softplus map for each gamma: (nodes, s1, tau range).
+        let (s_min, s_max) = (t_min.exp(), t_max.exp());
+        let best = GAMMAS
+            .iter()
+            .filter(|_| dz_max > 0.0 && !log_only)
+            .map(|&gamma| {
+                let s1 = gamma * (lt + 3.0) / (dz_max * d_small);
+                let h = 2.0 * PI * d_small / ((1.0 + gamma) * (lt + 3.0));
+                let (a, b) = (inv_softplus(s_min / s1), inv_softplus(s_max / s1));
+                (((b - a) / h).ceil() as usize + 1, s1, a, b)
+            })
+            .min_by_key(|p| p.0);
+        let (s, w): (Vec<f64>, Vec<f64>) = match best {
+            Some((n, s1, a, b)) => {
+                let h = (b - a) / (n - 1) as f64;
+                (0..n)
+                    .map(|k| {
+                        let tau = a + k as f64 * h;
+                        (s1 * softplus(tau), h * s1 / (1.0 + (-tau).exp()))
+                    })
+                    .unzip()
+            }
+            _ => {
+                let h = (t_max - t_min) / (n_log - 1) as f64;
+                (0..n_log)
+                    .map(|k| {
+                        let s = (t_min + k as f64 * h).exp();
+                        (s, h * s)
+                    })
+                    .unzip()
+            }
+        };
         SGrid {
             s,
             w,
@@ -158,4 +236,54 @@ pub(crate) fn bessel_rows(psi: &PsiPart, sg: &SGrid, rho: f64) -> Rows {
         faer::Par::Seq,
     );
     Rows { n, b, y }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// `Int_0^inf e^{-a s} cos(dz s) ds = a / (a^2 + dz^2)` on the grid for `r + x = a`.
+    fn laplace_cosine(sg: &SGrid, a: f64, dz: f64) -> f64 {
+        sg.integrate(|k| (-a * sg.s[k]).exp(), dz) - a / (a * a + dz * dz)
+    }
+
+    #[test]
+    fn softplus_map_near_the_edge_is_small_and_exact() {
+        // r + x = 0.02 against dz = 2 (a punch 0.01 from the edge).
+        let (tol, rate, u_max) = (1e-10, 1.2, 16.0);
+        let log = SGrid::new(0.02, 2.0, rate, tol, u_max, true);
+        let new = SGrid::new(0.02, 2.0, rate, tol, u_max, false);
+        assert!(
+            log.len() > 15_000 && new.len() < 2_500,
+            "{} {}",
+            log.len(),
+            new.len()
+        );
+        for sg in [&log, &new] {
+            for (a, dz) in [
+                (0.02, 2.0),
+                (0.02, 0.0),
+                (0.05, 1.3),
+                (1.0, 2.0),
+                (0.3, 0.01),
+            ] {
+                // Error relative to 1/a, like K_* relative to 1/(r + x).
+                let e = laplace_cosine(sg, a, dz).abs() * a;
+                assert!(e < tol, "{} nodes, a = {a}, dz = {dz}: {e:e}", sg.len());
+            }
+        }
+    }
+
+    #[test]
+    fn log_map_is_the_limit_without_dz() {
+        // dz_max = 0: no cos(dz s) growth, the log map with the strip of the
+        // small-s bound (what the softplus map tends to as gamma -> infinity).
+        for rate in [0.2, 1.2, 3.0] {
+            let a = SGrid::new(1.0, 0.0, rate, 1e-10, 16.0, true);
+            let b = SGrid::new(1.0, 0.0, rate, 1e-10, 16.0, false);
+            assert_eq!((a.s, a.w), (b.s, b.w));
+            let c = SGrid::new(1.0, 2.0, rate, 1e-10, 16.0, false);
+            assert!(laplace_cosine(&c, 1.0, 2.0).abs() < 1e-10);
+        }
+    }
 }
