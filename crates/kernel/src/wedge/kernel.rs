@@ -53,7 +53,8 @@ enum Route {
 /// tolerance `tol` (relative to `1/(r + x)`) of its converged value (measured
 /// between tol 1e-10 and 1e-12: at most 3e-10 down to the limits). The cost
 /// grows like `alpha^-3` on thin wedges: the quadrature in `u` reaches
-/// `u ~ 12 / alpha` (C: `25 / alpha`) and the `ln s` step shrinks like `alpha`.
+/// `u ~ 12 / alpha` (C: `25 / alpha`) and the step of the `s`-quadrature
+/// (in `ln s` at small `s`) shrinks like `alpha`.
 ///
 /// ```
 /// use wedgecontact_kernel::wedge::{Face, Wedge, ALPHA_MIN};
