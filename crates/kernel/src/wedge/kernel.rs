@@ -9,7 +9,7 @@ use super::conical::ConicalPart;
 use super::face::{Face, Mode};
 use super::fredholm::PsiPart;
 use super::proxy;
-use super::sgrid::{bessel_rows, Rows, SGrid};
+use super::sgrid::{bessel_rows, dot, Rows, SGrid, S_BLOCK};
 use crate::error::{check, KernelError, Result};
 use crate::par::{fill, Par};
 use rayon::prelude::*;
@@ -53,7 +53,8 @@ enum Route {
 /// tolerance `tol` (relative to `1/(r + x)`) of its converged value (measured
 /// between tol 1e-10 and 1e-12: at most 3e-10 down to the limits). The cost
 /// grows like `alpha^-3` on thin wedges: the quadrature in `u` reaches
-/// `u ~ 12 / alpha` (C: `25 / alpha`) and the `ln s` step shrinks like `alpha`.
+/// `u ~ 12 / alpha` (C: `25 / alpha`) and the step of the `s`-quadrature
+/// (in `ln s` at small `s`) shrinks like `alpha`.
 ///
 /// ```
 /// use wedgecontact_kernel::wedge::{Face, Wedge, ALPHA_MIN};
@@ -73,6 +74,9 @@ pub struct Wedge {
     /// Bessel rows already computed, by (radius, s-grid): refinement levels
     /// and repeated grids (force control, sweeps) reuse them. Shared by clones.
     rows_cache: Arc<Mutex<HashMap<RowsKey, Arc<Rows>>>>,
+    /// Only the `s = e^t` map of the `s`-quadrature (the route before the
+    /// softplus map), for benchmarks and comparisons.
+    log_s_map: bool,
 }
 
 /// `(radius, sum_min, dz_max)` bit patterns: they fix the Bessel rows exactly.
@@ -114,7 +118,20 @@ impl Wedge {
             options,
             route,
             rows_cache: Arc::default(),
+            log_s_map: false,
         })
+    }
+
+    /// The same wedge with the `s`-quadrature restricted to the `s = e^t` map
+    /// (the previous route: many more nodes near the edge), for benchmarks and
+    /// comparisons. Starts an empty row cache.
+    #[doc(hidden)]
+    pub fn with_log_s_map(self) -> Self {
+        Wedge {
+            log_s_map: true,
+            rows_cache: Arc::default(),
+            ..self
+        }
     }
 
     /// Aperture `alpha` (radians).
@@ -180,6 +197,30 @@ impl Wedge {
         }
     }
 
+    /// Number of `s` nodes of the Psi line on a grid of `radii` and `dz` (0 if
+    /// it vanishes), for diagnostics and benchmarks.
+    #[doc(hidden)]
+    pub fn s_nodes(&self, radii: &[f64], dz: &[f64]) -> usize {
+        match &self.route {
+            Route::General {
+                psi: Some(p), rate, ..
+            } if !radii.is_empty() => {
+                let sum_min = 2.0 * radii.iter().cloned().fold(f64::INFINITY, f64::min);
+                let dz_max = dz.iter().fold(0.0f64, |a, d| a.max(d.abs()));
+                SGrid::new(
+                    sum_min,
+                    dz_max,
+                    *rate,
+                    self.options.tol,
+                    p.u_max,
+                    self.log_s_map,
+                )
+                .len()
+            }
+            _ => 0,
+        }
+    }
+
     /// The `u` nodes and the matrix `Q` of the Psi line (None if it vanishes).
     #[doc(hidden)]
     pub fn psi_matrix(&self) -> Option<(&[f64], &[f64])> {
@@ -206,7 +247,14 @@ impl Wedge {
         let pos = |v: f64| radii.binary_search_by(|p| p.total_cmp(&v)).unwrap();
         let sum_min = 2.0 * radii[0];
         let dz_max = dz.iter().fold(0.0f64, |m, d| m.max(d.abs()));
-        let sg = SGrid::new(sum_min, dz_max, *rate, self.options.tol, psi.u_max);
+        let sg = SGrid::new(
+            sum_min,
+            dz_max,
+            *rate,
+            self.options.tol,
+            psi.u_max,
+            self.log_s_map,
+        );
         let rows = self.tables(psi, &sg, &radii, par);
         let t2 = |i: usize| -> f64 {
             let (a, b) = (&rows[pos(r[i])], &rows[pos(x[i])]);
@@ -327,26 +375,56 @@ impl Wedge {
         let (n, m) = (radii.len(), dz.len());
         let sum_min = 2.0 * radii.iter().cloned().fold(f64::INFINITY, f64::min);
         let dz_max = dz.iter().fold(0.0f64, |a, d| a.max(d.abs()));
-        let sg = SGrid::new(sum_min, dz_max, rate, self.options.tol, psi.u_max);
+        let sg = SGrid::new(
+            sum_min,
+            dz_max,
+            rate,
+            self.options.tol,
+            psi.u_max,
+            self.log_s_map,
+        );
         let rows = self.tables(psi, &sg, radii, par);
-        // cos(dz_l s_k) w_k, shared by every pair.
-        let ns = sg.len();
-        let cw: Vec<f64> = (0..m)
-            .flat_map(|l| (0..ns).map(move |k| (l, k)))
-            .map(|(l, k)| sg.weight(k) * (dz[l] * sg.node(k)).cos())
-            .collect();
-        let work = |(ij, chunk): (usize, &mut [f64])| {
-            let (a, b) = (&rows[ij / n], &rows[ij % n]);
-            let g: Vec<f64> = (0..ns).map(|k| a.dot_bq(b, k)).collect();
-            for (l, v) in chunk.iter_mut().enumerate() {
-                let c = &cw[l * ns..(l + 1) * ns];
-                *v += c.iter().zip(&g).map(|(c, g)| c * g).sum::<f64>();
+        let (ns, np) = (sg.len(), n * n);
+        // Blocks of S_BLOCK s-nodes: first G(s_k) for every pair, node by node
+        // (the rows of all radii at one node stay in cache; pair by pair over
+        // all nodes streamed them from memory for each pair), then the cosine
+        // sums of the block. Same arithmetic as the pointwise path
+        // (`Rows::dot_bq`, `SGrid::integrate`), so the two agree bit for bit.
+        let kb = S_BLOCK.min(ns);
+        let mut g = vec![0.0; np * kb];
+        let mut c = vec![0.0; m * kb];
+        let mut acc = vec![0.0; np * m];
+        for k0 in (0..ns).step_by(kb) {
+            let len = kb.min(ns - k0);
+            let node = |q: usize| -> Vec<f64> {
+                (0..np)
+                    .map(|p| rows[p / n].dot_bq(&rows[p % n], k0 + q))
+                    .collect()
+            };
+            let gks: Vec<Vec<f64>> = match par {
+                Par::Seq => (0..len).map(node).collect(),
+                Par::Rayon => (0..len).into_par_iter().map(node).collect(),
+            };
+            for (q, gk) in gks.iter().enumerate() {
+                for (p, v) in gk.iter().enumerate() {
+                    g[p * kb + q] = *v;
+                }
             }
-        };
-        match par {
-            Par::Seq => values.chunks_mut(m).enumerate().for_each(work),
-            Par::Rayon => values.par_chunks_mut(m).enumerate().for_each(work),
+            for l in 0..m {
+                sg.cos_weights(k0, dz[l], &mut c[l * kb..l * kb + len]);
+            }
+            let (g, c) = (&g, &c);
+            let cosines = |(p, out): (usize, &mut [f64])| {
+                for (l, o) in out.iter_mut().enumerate() {
+                    *o += dot(&c[l * kb..l * kb + len], &g[p * kb..p * kb + len]);
+                }
+            };
+            match par {
+                Par::Seq => acc.chunks_mut(m).enumerate().for_each(cosines),
+                Par::Rayon => acc.par_chunks_mut(m).enumerate().for_each(cosines),
+            }
         }
+        values.iter_mut().zip(&acc).for_each(|(v, a)| *v += a);
     }
 }
 
@@ -512,7 +590,7 @@ mod tests {
         // The u integrand decays like e^{-b u}: to b u = 30 (at least 16), 25 nodes per unit.
         let u_max = (30.0 / modes[0].rate()).max(16.0);
         let (u, wu) = gauss_legendre((25.0 * u_max) as usize, 0.0, u_max);
-        let sg = SGrid::new(r + x, dz, modes[0].rate(), 1e-11, u_max);
+        let sg = SGrid::new(r + x, dz, modes[0].rate(), 1e-11, u_max, false);
         let mut total = 0.0;
         for (&u, &wu) in u.iter().zip(&wu) {
             let wm = if modes.len() == 1 {
