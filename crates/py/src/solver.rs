@@ -32,6 +32,7 @@ pub fn solver_err(py: Python<'_>, e: SolverError) -> PyErr {
             iterations,
             residual,
             ref hint,
+            ..
         } => convergence_err(
             py,
             e.to_string(),
@@ -153,6 +154,7 @@ fn options(
         par: Par::Rayon,
         domain: parse_domain(domain)?,
         cancel: None,
+        ..defaults
     })
 }
 
@@ -287,11 +289,11 @@ impl PySolution {
     }
     #[getter]
     fn method(&self) -> String {
-        self.inner.method.clone()
+        self.inner.method.to_string()
     }
     #[getter]
     fn attempts(&self) -> Vec<String> {
-        self.inner.attempts.clone()
+        self.inner.attempts.iter().map(|a| a.to_string()).collect()
     }
     #[getter]
     fn error_estimate(&self) -> f64 {
@@ -454,7 +456,7 @@ pub fn py_table1<'py>(
                 d.set_item("force_rel", r.force_rel)?;
                 d.set_item("h", r.solution.h)?;
                 d.set_item("error_estimate", r.solution.error_estimate)?;
-                d.set_item("method", r.solution.method.clone())?;
+                d.set_item("method", r.solution.method.to_string())?;
                 d.set_item("iterations", r.solution.iterations)?;
                 d.set_item("timings", timings_dict(py, &r.solution)?)?;
                 d.set_item("error", py.None())?;

@@ -22,7 +22,12 @@ fn main() {
                 "{} A={}: attempts: {}",
                 p.face.letter(),
                 p.compliance,
-                r.solution.attempts.join(" | ")
+                r.solution
+                    .attempts
+                    .iter()
+                    .map(|a| a.to_string())
+                    .collect::<Vec<_>>()
+                    .join(" | ")
             );
             if opts.h.is_some() {
                 let q: Vec<String> = r.q.iter().map(|v| format!("{v:.17e}")).collect();

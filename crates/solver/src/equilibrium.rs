@@ -6,7 +6,7 @@ use std::time::Instant;
 
 use crate::error::{Result, SolverError};
 use crate::grid::Grid;
-use crate::method::{auto, Problem};
+use crate::method::{auto, Attempt, Method, Problem};
 use crate::operator::Operator;
 use crate::scene::{Load, Scene};
 use crate::solution::Timings;
@@ -57,9 +57,11 @@ pub struct GridSolution {
     /// Residual history of the last inner solve.
     pub residuals: Vec<f64>,
     /// Method of the last inner solve.
-    pub method: String,
-    /// Attempts of the last inner solve (plus a force-control summary).
-    pub attempts: Vec<String>,
+    pub method: Method,
+    /// Attempts of the last inner solve.
+    pub attempts: Vec<Attempt>,
+    /// Inner solves on this grid (more than one under force control).
+    pub solves: usize,
     /// Kernel, assembly and iteration time.
     pub timings: Timings,
 }
@@ -116,30 +118,27 @@ impl Inner<'_> {
     }
 
     /// The discrete problem for right-hand side `g` on this grid.
-    fn problem<'a>(
-        &'a self,
-        g: &'a [f64],
-        max_iter: usize,
-        cancel: Option<std::sync::Arc<std::sync::atomic::AtomicBool>>,
-    ) -> Problem<'a> {
+    fn problem<'a>(&'a self, g: &'a [f64]) -> Problem<'a> {
         Problem {
             op: &self.op,
             g,
             mask: self.mask.as_deref(),
             compliance: self.scene.compliance,
             beta: self.scene.beta,
-            par: self.opts.par,
-            max_iter,
-            residual_tol: self.opts.residual_tol(),
-            cancel,
         }
     }
 
     fn eval(&mut self, delta: f64, gamma: f64, q0: Option<&[f64]>) -> Result<Eval> {
         let t = Instant::now();
         let g = self.gap(delta, gamma);
-        let prob = self.problem(&g, self.opts.max_iter, self.opts.cancel.clone());
-        let choice = auto::solve(&prob, self.opts.method, q0);
+        let prob = self.problem(&g);
+        let choice = auto::solve(
+            &prob,
+            &self.opts.control(),
+            &self.opts.params,
+            self.opts.method,
+            q0,
+        );
         self.seconds += t.elapsed().as_secs_f64();
         let choice = choice?;
         self.iterations += choice.outcome.iterations;
@@ -167,7 +166,7 @@ impl Inner<'_> {
         let done = |p: f64| (p / force - 1.0).abs() <= FORCE_TOL;
         // Contact starts at delta = dc: below it P = 0 exactly.
         let g0 = self.gap(0.0, gamma);
-        let dc = -self.problem(&g0, 1, None).g_max();
+        let dc = -self.problem(&g0).g_max();
         let (mut lo, mut flo) = (dc, phi(0.0));
         let mut step = guess.map_or(0.05, |d| (d - dc).max(1e-6));
         let mut warm = q0.map(|q| q.to_vec());
@@ -221,9 +220,9 @@ impl Inner<'_> {
     /// Recompute the residual of `q` from scratch, whatever produced it.
     fn verify(&self, delta: f64, gamma: f64, q: &[f64]) -> Result<()> {
         let g = self.gap(delta, gamma);
-        let prob = self.problem(&g, 1, None);
+        let prob = self.problem(&g);
         let r = prob.residual(q, &self.op.mul(q, self.opts.par));
-        if r <= prob.residual_tol {
+        if r <= self.opts.residual_tol() {
             Ok(())
         } else {
             Err(SolverError::Convergence {
@@ -231,6 +230,7 @@ impl Inner<'_> {
                 iterations: self.iterations,
                 residual: r,
                 hint: "the recomputed residual exceeds the tolerance".into(),
+                attempts: Vec::new(),
             })
         }
     }
@@ -241,6 +241,7 @@ impl Inner<'_> {
             iterations: steps,
             residual: f64::NAN,
             hint: "check that the force and centre are reachable inside the rectangle".into(),
+            attempts: Vec::new(),
         }
     }
 }
@@ -333,18 +334,7 @@ pub fn solve_grid(
         }
     };
     inner.verify(delta, gamma, &e.q)?;
-    let mut attempts: Vec<String> = e
-        .choice
-        .attempts
-        .iter()
-        .map(|a| format!("h = {}: {a}", grid.h))
-        .collect();
-    if inner.solves > 1 {
-        attempts.push(format!(
-            "h = {}: force control, {} solves",
-            grid.h, inner.solves
-        ));
-    }
+    let method = e.choice.method();
     Ok(GridSolution {
         grid: grid.clone(),
         offset: if e.force > 0.0 {
@@ -358,8 +348,9 @@ pub fn solve_grid(
         gamma,
         iterations: inner.iterations,
         residuals: e.choice.outcome.residuals,
-        method: e.choice.method,
-        attempts,
+        method,
+        attempts: e.choice.attempts,
+        solves: inner.solves,
         timings: Timings {
             kernel,
             assembly,

@@ -32,6 +32,9 @@ pub enum SolverError {
         residual: f64,
         /// What to try instead.
         hint: String,
+        /// The method runs behind the failure, as data (empty when the
+        /// failure is not a method's: force control, the final check).
+        attempts: Vec<crate::method::Attempt>,
     },
     /// The cancel flag of [`crate::SolveOptions`] was raised.
     #[error("interrupted")]

@@ -62,7 +62,7 @@ use wedgecontact_kernel::Par;
 use crate::equilibrium::moments;
 use crate::error::SolverError;
 use crate::grid::Grid;
-use crate::method::{auto, pcg, Method, Problem};
+use crate::method::{auto, pcg, Control, Method, Problem};
 use crate::operator::Operator;
 use crate::refine::{coarsest_h, estimate, Kind};
 use crate::scene::{Load, Scene};
@@ -337,6 +337,7 @@ fn pressure_sensitivities(
                 residual: f64::NAN,
                 hint: "the linearised system on the contact set is not positive definite here"
                     .into(),
+                attempts: Vec::new(),
             }
             .into());
         }
@@ -540,12 +541,20 @@ impl Level {
                 mask: self.mask.as_deref(),
                 compliance: a,
                 beta,
-                par: ctx.opts.par,
+            };
+            let ctl = Control {
                 max_iter,
                 residual_tol: crate::method::RESIDUAL_TOL,
+                par: ctx.opts.par,
                 cancel: ctx.opts.cancel.clone(),
             };
-            let choice = auto::solve(&prob, ctx.opts.method, start.as_deref())?;
+            let choice = auto::solve(
+                &prob,
+                &ctl,
+                &crate::method::Params::default(),
+                ctx.opts.method,
+                start.as_deref(),
+            )?;
             ctx.solves += 1;
             let p = moments(grid, &choice.outcome.q).0;
             if p <= 0.0 {
@@ -824,6 +833,7 @@ fn lm_failure(it: usize, f: f64, hint: &str) -> FitError {
         iterations: it,
         residual: f.sqrt(),
         hint: hint.into(),
+        attempts: Vec::new(),
     })
 }
 

@@ -51,7 +51,7 @@ use std::sync::Arc;
 pub use domain::Domain;
 pub use error::{Result, SolverError};
 pub use grid::Rectangle;
-pub use method::{Method, Termination};
+pub use method::{Attempt, Method, Scheme, Termination};
 pub use punch::{BoundingBox, Profile};
 pub use refine::{EstimateRule, Kind};
 pub use scene::{Load, Scene};
@@ -73,6 +73,8 @@ pub struct SolveOptions {
     pub method: Method,
     /// Iteration budget of one method run (default 1000).
     pub max_iter: usize,
+    /// Thresholds of the methods (default [`method::Params::default`]).
+    pub params: method::Params,
     /// Parallelism (results are identical for `Seq` and `Rayon`).
     pub par: Par,
     /// The computational rectangle (default [`Domain::Auto`]).
@@ -89,6 +91,7 @@ impl Default for SolveOptions {
             h: None,
             method: Method::Auto,
             max_iter: 1000,
+            params: method::Params::default(),
             par: Par::Rayon,
             domain: Domain::Auto,
             cancel: None,
@@ -106,6 +109,16 @@ impl SolveOptions {
     /// The relative residual every iteration must reach (the budget's share of `tol`).
     pub fn residual_tol(&self) -> f64 {
         budget::residual_tol(self.tol)
+    }
+
+    /// The run control of one method run under these options.
+    pub fn control(&self) -> method::Control {
+        method::Control {
+            max_iter: self.max_iter,
+            residual_tol: self.residual_tol(),
+            par: self.par,
+            cancel: self.cancel.clone(),
+        }
     }
 }
 

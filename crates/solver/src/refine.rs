@@ -220,7 +220,7 @@ fn add(t: &mut Timings, s: &Timings) {
 struct History {
     start: Instant,
     timings: Timings,
-    attempts: Vec<String>,
+    attempts: Vec<crate::method::Attempt>,
     levels: Vec<(f64, f64)>,
 }
 
@@ -247,6 +247,7 @@ impl History {
             residuals: sol.residuals,
             method: sol.method,
             attempts: self.attempts.clone(),
+            solves: sol.solves,
             error_estimate: est.error,
             estimate_rule: est.rule,
             estimate_order: est.order,

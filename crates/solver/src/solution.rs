@@ -2,6 +2,7 @@
 
 use serde::Serialize;
 
+use crate::method::{Attempt, Method};
 use crate::refine::EstimateRule;
 
 /// What [`Solution::force`] is.
@@ -57,10 +58,13 @@ pub struct Solution {
     pub iterations: usize,
     /// Relative residual after each iteration on the finest grid (last outer step).
     pub residuals: Vec<f64>,
-    /// The method that produced the result: `"picard"` or `"newton"`.
-    pub method: String,
-    /// What was tried, in order, with the outcome (all grids).
-    pub attempts: Vec<String>,
+    /// The method that produced the result: [`Method::Picard`] or [`Method::Newton`].
+    pub method: Method,
+    /// Every method run, in order, with its outcome (all grids; under force
+    /// control the runs of the last inner solve of each grid).
+    pub attempts: Vec<Attempt>,
+    /// Inner solves on the finest grid (more than one under force control).
+    pub solves: usize,
     /// Estimated relative error of `P` (of `delta` under force control, where
     /// `P` is given) from the last grids by the rule of [`crate::refine`];
     /// NaN when no coarser grid fits.

@@ -3,7 +3,9 @@
 
 use std::sync::atomic::AtomicBool;
 use std::sync::Arc;
-use wedgecontact_solver::{solve, Face, Load, Method, Par, Scene, SolveOptions, SolverError};
+use wedgecontact_solver::{
+    solve, Face, Load, Method, Par, Scene, Scheme, SolveOptions, SolverError, Termination,
+};
 
 fn at(h: f64) -> SolveOptions {
     SolveOptions {
@@ -176,8 +178,8 @@ fn picard_and_newton_agree() {
         .unwrap()
     };
     let (p, n) = (run(Method::Picard), run(Method::Newton));
-    assert_eq!(p.method, "picard");
-    assert_eq!(n.method, "newton");
+    assert_eq!(p.method, Method::Picard);
+    assert_eq!(n.method, Method::Newton);
     let qmax = n.pressure.iter().cloned().fold(0.0, f64::max);
     for (a, b) in p.pressure.iter().zip(&n.pressure) {
         assert!((a - b).abs() <= 1e-8 * qmax, "{a} vs {b}");
@@ -197,14 +199,22 @@ fn picard_failure_is_reported_not_returned() {
             ..Default::default()
         },
     );
-    assert!(matches!(r, Err(SolverError::Convergence { .. })), "{r:?}");
+    // the failed run travels with the error as data
+    let Err(SolverError::Convergence { attempts, .. }) = &r else {
+        panic!("{r:?}");
+    };
+    assert_eq!(attempts.len(), 1);
+    assert_eq!(attempts[0].method, Scheme::Picard);
+    assert_ne!(attempts[0].termination, Termination::Converged);
+    assert!(attempts[0].contraction.unwrap() > 1.0, "{attempts:?}");
     // auto recovers and says what it tried
     let auto = solve(&scene, &at(0.125)).unwrap();
-    assert_eq!(auto.method, "newton");
-    assert!(auto
-        .attempts
-        .iter()
-        .any(|a| a.contains("newton: Converged")));
+    assert_eq!(auto.method, Method::Newton);
+    let last = auto.attempts.last().unwrap();
+    assert_eq!(
+        (last.method, last.termination),
+        (Scheme::Newton, Termination::Converged)
+    );
 }
 
 #[test]
@@ -274,4 +284,34 @@ fn scene_serde_round_trip_rejects_unknown_fields() {
     let sol = solve(&Scene::table1(Face::Sliding, 0.5), &at(0.25)).unwrap();
     let v: serde_json::Value = serde_json::to_value(&sol).unwrap();
     assert!(v["timings"]["total"].as_f64().unwrap() >= 0.0);
+}
+
+#[test]
+fn coated_newton_stops_by_the_shared_rule() {
+    // With no patience at all, the shared judge calls the first residual
+    // above the tolerance stagnant: coated Newton runs under it too.
+    let scene = Scene::table1(Face::Sliding, 0.3);
+    let mut opts = at(0.125);
+    opts.method = Method::Newton;
+    opts.params.newton.patience = 0;
+    let Err(SolverError::Convergence { attempts, .. }) = solve(&scene, &opts) else {
+        panic!("a run without patience converged");
+    };
+    assert_eq!(attempts.len(), 1);
+    assert_eq!(
+        (
+            attempts[0].method,
+            attempts[0].termination,
+            attempts[0].iterations
+        ),
+        (Scheme::Newton, Termination::Stagnated, 0)
+    );
+    assert_eq!(attempts[0].h, 0.125);
+    // the defaults converge
+    opts.params = Default::default();
+    let sol = solve(&scene, &opts).unwrap();
+    assert_eq!(
+        sol.attempts.last().unwrap().termination,
+        Termination::Converged
+    );
 }

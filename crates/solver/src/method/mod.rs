@@ -4,12 +4,24 @@
 //! w = A q^beta + C q - g,   q >= 0,   w >= 0,   q w = 0   at every node.
 //! ```
 //!
-//! Each method is a loop of steps over one state and stops with a
-//! [`Termination`]; only [`Termination::Converged`] is ever turned into a result.
+//! One driver (`driver.rs`) runs every method: it owns the cancel check, the
+//! residual history and the stopping rule ([`Termination::judge`]); a method
+//! ([`picard`], [`newton`]) only supplies its start, its step and its
+//! residual. The data of the problem ([`Problem`]) are apart from the run
+//! control ([`Control`]) and the methods' thresholds ([`Params`]). Only
+//! [`Termination::Converged`] is ever turned into a result; every run is
+//! reported as an [`Attempt`].
 
 pub mod auto;
+mod driver;
 pub mod newton;
+mod params;
 pub mod picard;
+mod report;
+
+pub use driver::{Outcome, Termination};
+pub use params::{NewtonParams, Params, PicardParams};
+pub use report::{Attempt, Scheme};
 
 use serde::{Deserialize, Serialize};
 use std::str::FromStr;
@@ -59,48 +71,18 @@ impl FromStr for Method {
     }
 }
 
-/// Why an iteration stopped.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Termination {
-    /// The residual reached the problem's `residual_tol`.
-    Converged,
-    /// The iteration budget ran out while the residual still fell.
-    MaxIter,
-    /// The residual grew: the map is not a contraction here.
-    Diverged,
-    /// No progress (no descent direction, or the residual stopped falling).
-    Stagnated,
-}
-
-impl Termination {
-    /// The stopping rule shared by the methods, after iteration `it` with
-    /// residual `r`: converged (`r <= tol`), diverged (`r` not finite, or `blew_up` as the
-    /// method judges it), stagnated (no new best since `best_at` for
-    /// `patience` iterations), out of budget, or `None` to go on.
-    pub(crate) fn judge(
-        r: f64,
-        tol: f64,
-        blew_up: bool,
-        it: usize,
-        best_at: usize,
-        patience: usize,
-        max_iter: usize,
-    ) -> Option<Termination> {
-        if r <= tol {
-            Some(Termination::Converged)
-        } else if !r.is_finite() || blew_up {
-            Some(Termination::Diverged)
-        } else if it >= best_at + patience {
-            Some(Termination::Stagnated)
-        } else if it >= max_iter {
-            Some(Termination::MaxIter)
-        } else {
-            None
-        }
+impl std::fmt::Display for Method {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.pad(match self {
+            Method::Auto => "auto",
+            Method::Picard => "picard",
+            Method::Newton => "newton",
+        })
     }
 }
 
-/// The discrete problem one method solves.
+/// The discrete problem one method solves: data only (how to run it is
+/// [`Control`], with which thresholds [`Params`]).
 pub struct Problem<'a> {
     /// Influence operator `C`.
     pub op: &'a Operator,
@@ -113,30 +95,22 @@ pub struct Problem<'a> {
     pub compliance: f64,
     /// Coating exponent `beta`.
     pub beta: f64,
-    /// Parallelism of the matvecs.
-    pub par: Par,
-    /// Iteration budget.
+}
+
+/// How to run a method: budget, stopping residual, parallelism, cancel flag.
+#[derive(Debug, Clone)]
+pub struct Control {
+    /// Iteration budget of one method run.
     pub max_iter: usize,
     /// Relative residual to reach ([`RESIDUAL_TOL`] or tighter).
     pub residual_tol: f64,
+    /// Parallelism of the matvecs.
+    pub par: Par,
     /// Raised from outside to stop.
     pub cancel: Option<Arc<AtomicBool>>,
 }
 
-/// What a method returns.
-#[derive(Debug, Clone)]
-pub struct Outcome {
-    /// Nodal pressure.
-    pub q: Vec<f64>,
-    /// Iterations (outer steps) done.
-    pub iterations: usize,
-    /// Relative residual after each step.
-    pub residuals: Vec<f64>,
-    /// Why it stopped.
-    pub termination: Termination,
-}
-
-impl Problem<'_> {
+impl Control {
     /// `Err(Interrupted)` once the cancel flag is up.
     pub(crate) fn check_cancel(&self) -> Result<()> {
         match &self.cancel {
@@ -144,7 +118,9 @@ impl Problem<'_> {
             _ => Ok(()),
         }
     }
+}
 
+impl Problem<'_> {
     /// True when node `p` may carry pressure.
     pub fn allowed(&self, p: usize) -> bool {
         match self.mask {
@@ -216,14 +192,14 @@ impl Problem<'_> {
 
     /// Start for the Hammerstein variable: `v = g - C q` from a warm pressure;
     /// cold, the scaled `v = theta g` that best balances `v + C q(v) = g`.
-    pub(crate) fn v_from_pressure(&self, q: Option<&[f64]>) -> Vec<f64> {
+    pub(crate) fn v_from_pressure(&self, q: Option<&[f64]>, par: Par) -> Vec<f64> {
         match q {
             Some(q) => {
-                let cq = self.op.mul(q, self.par);
+                let cq = self.op.mul(q, par);
                 self.g.iter().zip(&cq).map(|(g, c)| g - c).collect()
             }
             None => {
-                let theta = self.cold_scale();
+                let theta = self.cold_scale(par);
                 self.g.iter().map(|g| theta * g).collect()
             }
         }
@@ -233,14 +209,14 @@ impl Problem<'_> {
     /// `q(theta g) = (theta / theta0)^(1/beta) q(theta0 g)` one matvec at the
     /// scale `theta0` where `max q = 1` serves every `theta` (no overflow for
     /// small `A`, where `q(g)` is enormous and `v = g` a hopeless start).
-    fn cold_scale(&self) -> f64 {
+    fn cold_scale(&self, par: Par) -> f64 {
         let gmax = self.g_max();
         if gmax <= 0.0 || self.compliance <= 0.0 {
             return 1.0;
         }
         let theta0 = self.compliance / gmax;
         let scaled: Vec<f64> = self.g.iter().map(|g| theta0 * g).collect();
-        let c1 = self.op.mul(&self.pressure_of(&scaled), self.par);
+        let c1 = self.op.mul(&self.pressure_of(&scaled), par);
         let b0 = 1.0 / self.beta;
         let misfit = |theta: f64| -> f64 {
             let s = (theta / theta0).powf(b0);

@@ -12,20 +12,29 @@
 //!   negative leave it. Once the contact set is fixed it is plain CG on
 //!   `C_AA q = g_A`, so it converges to the tolerance like a Newton step.
 
-use super::{pcg, Outcome, Problem, Termination};
+use wedgecontact_kernel::Par;
+
+use super::driver::{drive, Iteration};
+use super::{pcg, Control, NewtonParams, Outcome, Params, Problem};
 use crate::error::Result;
 
-/// Halvings of the line search before giving up.
-const MAX_HALVINGS: usize = 60;
-/// Bare iterations without a new best residual after which it is stagnant.
-const PATIENCE: usize = 300;
-
-/// Newton for `prob` from the pressure `q0` (or a cold start).
-pub fn run(prob: &Problem, q0: Option<&[f64]>) -> Result<Outcome> {
+/// Newton for `prob` from the pressure `q0` (or a cold start): coated for
+/// `A > 0`, the bare active-set method for `A = 0`.
+pub fn run(prob: &Problem, ctl: &Control, params: &Params, q0: Option<&[f64]>) -> Result<Outcome> {
     if prob.compliance > 0.0 {
-        coated(prob, q0)
+        let method = Coated {
+            prob,
+            par: ctl.par,
+            params: &params.newton,
+        };
+        drive(&method, ctl, q0)
     } else {
-        bare(prob, q0)
+        let method = ActiveSet {
+            prob,
+            par: ctl.par,
+            patience: params.active_set_patience,
+        };
+        drive(&method, ctl, q0)
     }
 }
 
@@ -34,52 +43,72 @@ fn norm2(v: &[f64]) -> f64 {
 }
 
 /// Newton with line search on `F(v) = v + C q(v) - g`.
-fn coated(prob: &Problem, q0: Option<&[f64]>) -> Result<Outcome> {
-    let (a, b0) = (prob.compliance, 1.0 / prob.beta);
-    let n = prob.g.len();
-    let eval = |v: &[f64]| {
-        let q = prob.pressure_of(v);
-        let cq = prob.op.mul(&q, prob.par);
-        let f: Vec<f64> = (0..n).map(|p| v[p] + cq[p] - prob.g[p]).collect();
-        (q, cq, f)
-    };
-    let mut v = prob.v_from_pressure(q0);
-    let (mut q, mut cq, mut f) = eval(&v);
-    let mut residuals = Vec::new();
-    let mut it = 0;
-    let stop = |q: Vec<f64>, it, residuals, termination| {
-        Ok(Outcome {
+struct Coated<'a> {
+    prob: &'a Problem<'a>,
+    par: Par,
+    params: &'a NewtonParams,
+}
+
+/// The Hammerstein variable, its pressure, `C q` and `F(v)`.
+struct CoatedState {
+    v: Vec<f64>,
+    q: Vec<f64>,
+    cq: Vec<f64>,
+    f: Vec<f64>,
+    /// Residual of the state (it sets the inner CG's tolerance).
+    r: f64,
+}
+
+impl Coated<'_> {
+    /// The state at `v`, its residual left for [`Coated::scored`] (a
+    /// rejected trial of the line search needs none).
+    fn state(&self, v: Vec<f64>) -> CoatedState {
+        let prob = self.prob;
+        let q = prob.pressure_of(&v);
+        let cq = prob.op.mul(&q, self.par);
+        let f: Vec<f64> = (0..v.len()).map(|p| v[p] + cq[p] - prob.g[p]).collect();
+        CoatedState {
+            v,
             q,
-            iterations: it,
-            residuals,
-            termination,
-        })
-    };
-    loop {
-        prob.check_cancel()?;
-        let r = prob.residual(&q, &cq);
-        residuals.push(r);
-        if r <= prob.residual_tol {
-            return stop(q, it, residuals, Termination::Converged);
+            cq,
+            f,
+            r: f64::NAN,
         }
-        if !r.is_finite() {
-            return stop(q, it, residuals, Termination::Diverged);
-        }
-        if it >= prob.max_iter {
-            return stop(q, it, residuals, Termination::MaxIter);
-        }
+    }
+
+    fn scored(&self, mut s: CoatedState) -> CoatedState {
+        s.r = self.prob.residual(&s.q, &s.cq);
+        s
+    }
+}
+
+impl Iteration for Coated<'_> {
+    type State = CoatedState;
+
+    fn init(&self, q0: Option<&[f64]>) -> CoatedState {
+        self.scored(self.state(self.prob.v_from_pressure(q0, self.par)))
+    }
+
+    fn residual(&self, s: &CoatedState) -> f64 {
+        s.r
+    }
+
+    fn step(&self, s: &mut CoatedState) -> bool {
+        let prob = self.prob;
+        let (a, b0) = (prob.compliance, 1.0 / prob.beta);
+        let n = prob.g.len();
         // dq/dv on the active set
-        let d: Vec<f64> = v
-            .iter()
-            .enumerate()
-            .map(|(p, &v)| {
-                if v > 0.0 && prob.allowed(p) {
-                    b0 * (v / a).powf(b0 - 1.0) / a
-                } else {
-                    0.0
-                }
-            })
-            .collect();
+        let d: Vec<f64> =
+            s.v.iter()
+                .enumerate()
+                .map(|(p, &v)| {
+                    if v > 0.0 && prob.allowed(p) {
+                        b0 * (v / a).powf(b0 - 1.0) / a
+                    } else {
+                        0.0
+                    }
+                })
+                .collect();
         let mask: Vec<bool> = d.iter().map(|&d| d > 0.0).collect();
         let precond: Vec<f64> = (0..n)
             .map(|p| {
@@ -91,110 +120,115 @@ fn coated(prob: &Problem, q0: Option<&[f64]>) -> Result<Outcome> {
             })
             .collect();
         let apply = |x: &[f64], out: &mut [f64]| {
-            prob.op.apply(x, out, prob.par);
+            prob.op.apply(x, out, self.par);
             for p in 0..n {
                 if mask[p] {
                     out[p] += x[p] / d[p];
                 }
             }
         };
-        let rhs: Vec<f64> = f.iter().map(|f| -f).collect();
-        let mut s = vec![0.0; n];
-        let rtol = (1e-2 * r).clamp(1e-14, 1e-3);
-        if pcg(&apply, &precond, &mask, &rhs, &mut s, rtol, 20 * n.max(50)).is_none() {
-            return stop(q, it, residuals, Termination::Stagnated);
+        let rhs: Vec<f64> = s.f.iter().map(|f| -f).collect();
+        let mut ds = vec![0.0; n];
+        let rtol = (1e-2 * s.r).clamp(1e-14, 1e-3);
+        if pcg(&apply, &precond, &mask, &rhs, &mut ds, rtol, 20 * n.max(50)).is_none() {
+            return false;
         }
-        let cs = prob.op.mul(&s, prob.par);
-        let dv: Vec<f64> = (0..n).map(|p| -f[p] - cs[p]).collect();
-        let merit = norm2(&f);
+        let cs = prob.op.mul(&ds, self.par);
+        let dv: Vec<f64> = (0..n).map(|p| -s.f[p] - cs[p]).collect();
+        let merit = norm2(&s.f);
         let mut t = 1.0;
-        let mut accepted = None;
-        for _ in 0..MAX_HALVINGS {
-            let vt: Vec<f64> = (0..n).map(|p| v[p] + t * dv[p]).collect();
-            let trial = eval(&vt);
-            if norm2(&trial.2) <= (1.0 - 1e-4 * t) * merit {
-                accepted = Some((vt, trial));
-                break;
+        for _ in 0..self.params.max_halvings {
+            let vt: Vec<f64> = (0..n).map(|p| s.v[p] + t * dv[p]).collect();
+            let trial = self.state(vt);
+            if norm2(&trial.f) <= (1.0 - 1e-4 * t) * merit {
+                *s = self.scored(trial);
+                return true;
             }
             t *= 0.5;
         }
-        let Some((vt, (qt, cqt, ft))) = accepted else {
-            return stop(q, it, residuals, Termination::Stagnated);
-        };
-        (v, q, cq, f) = (vt, qt, cqt, ft);
-        it += 1;
+        false
+    }
+
+    fn pressure(&self, s: CoatedState) -> Vec<f64> {
+        s.q
+    }
+
+    fn patience(&self) -> usize {
+        self.params.patience
     }
 }
 
 /// Polonsky-Keer projected CG for the bare contact problem.
-fn bare(prob: &Problem, q0: Option<&[f64]>) -> Result<Outcome> {
-    let n = prob.g.len();
-    let mut q: Vec<f64> = match q0 {
-        Some(q0) => (0..n)
-            .map(|p| if prob.allowed(p) { q0[p].max(0.0) } else { 0.0 })
-            .collect(),
-        None => vec![0.0; n],
-    };
-    let mut t = vec![0.0; n];
-    let (mut g_old, mut conjugate) = (1.0, false);
-    let mut residuals = Vec::new();
-    let (mut best, mut best_at) = (f64::INFINITY, 0);
-    let mut it = 0;
-    loop {
-        prob.check_cancel()?;
-        let cq = prob.op.mul(&q, prob.par);
-        let r = prob.residual(&q, &cq);
-        residuals.push(r);
-        if r < 0.999 * best {
-            best = r;
-            best_at = it;
+struct ActiveSet<'a> {
+    prob: &'a Problem<'a>,
+    par: Par,
+    patience: usize,
+}
+
+/// Pressure, `C q`, the conjugate direction and its memory.
+struct ActiveState {
+    q: Vec<f64>,
+    cq: Vec<f64>,
+    t: Vec<f64>,
+    g_old: f64,
+    conjugate: bool,
+}
+
+impl Iteration for ActiveSet<'_> {
+    type State = ActiveState;
+
+    fn init(&self, q0: Option<&[f64]>) -> ActiveState {
+        let prob = self.prob;
+        let n = prob.g.len();
+        let q: Vec<f64> = match q0 {
+            Some(q0) => (0..n)
+                .map(|p| if prob.allowed(p) { q0[p].max(0.0) } else { 0.0 })
+                .collect(),
+            None => vec![0.0; n],
+        };
+        let cq = prob.op.mul(&q, self.par);
+        ActiveState {
+            q,
+            cq,
+            t: vec![0.0; n],
+            g_old: 1.0,
+            conjugate: false,
         }
-        let termination = Termination::judge(
-            r,
-            prob.residual_tol,
-            false,
-            it,
-            best_at,
-            PATIENCE,
-            prob.max_iter,
-        );
-        if let Some(termination) = termination {
-            return Ok(Outcome {
-                q,
-                iterations: it,
-                residuals,
-                termination,
-            });
-        }
-        it += 1;
+    }
+
+    fn residual(&self, s: &ActiveState) -> f64 {
+        self.prob.residual(&s.q, &s.cq)
+    }
+
+    fn step(&self, s: &mut ActiveState) -> bool {
+        let prob = self.prob;
+        let n = prob.g.len();
+        let q = &mut s.q;
         // u: the gap C q - g (the gradient of the energy)
-        let u: Vec<f64> = (0..n).map(|p| cq[p] - prob.g[p]).collect();
+        let u: Vec<f64> = (0..n).map(|p| s.cq[p] - prob.g[p]).collect();
         if q.iter().all(|&v| v <= 0.0) {
             // Nothing in contact: a safe under-estimate where the gap is closed.
             let c = prob.op.norm_inf();
             for p in (0..n).filter(|&p| prob.allowed(p)) {
                 q[p] = (-u[p]).max(0.0) / c;
             }
-            conjugate = false;
-            continue;
+            s.conjugate = false;
+            s.cq = prob.op.mul(q, self.par);
+            return true;
         }
         let g_new: f64 = (0..n).filter(|&p| q[p] > 0.0).map(|p| u[p] * u[p]).sum();
-        let ratio = if conjugate { g_new / g_old } else { 0.0 };
+        let ratio = if s.conjugate { g_new / s.g_old } else { 0.0 };
+        let t = &mut s.t;
         for p in 0..n {
             t[p] = if q[p] > 0.0 { u[p] + ratio * t[p] } else { 0.0 };
         }
-        g_old = g_new;
-        let rt = prob.op.mul(&t, prob.par);
+        s.g_old = g_new;
+        let rt = prob.op.mul(t, self.par);
         let (num, den) = (0..n)
             .filter(|&p| q[p] > 0.0)
             .fold((0.0, 0.0), |(a, b), p| (a + u[p] * t[p], b + rt[p] * t[p]));
         if den.is_nan() || den <= 0.0 {
-            return Ok(Outcome {
-                q,
-                iterations: it,
-                residuals,
-                termination: Termination::Stagnated,
-            });
+            return false;
         }
         let tau = num / den;
         for p in 0..n {
@@ -203,12 +237,22 @@ fn bare(prob: &Problem, q0: Option<&[f64]>) -> Result<Outcome> {
             }
         }
         // Nodes with a closed gap and no pressure enter contact.
-        conjugate = true;
+        s.conjugate = true;
         for p in (0..n).filter(|&p| prob.allowed(p)) {
             if q[p] == 0.0 && u[p] < 0.0 {
                 q[p] = -tau * u[p];
-                conjugate = false;
+                s.conjugate = false;
             }
         }
+        s.cq = prob.op.mul(q, self.par);
+        true
+    }
+
+    fn pressure(&self, s: ActiveState) -> Vec<f64> {
+        s.q
+    }
+
+    fn patience(&self) -> usize {
+        self.patience
     }
 }

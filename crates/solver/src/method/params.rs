@@ -1,0 +1,80 @@
+//! Thresholds of the methods, with documented defaults (`Params::default()`).
+
+use serde::{Deserialize, Serialize};
+
+/// Thresholds of every method; `Params::default()` is what [`crate::solve`] uses.
+///
+/// ```
+/// use wedgecontact_solver::method::Params;
+/// let p = Params::default();
+/// assert_eq!((p.picard.patience, p.newton.patience, p.active_set_patience), (50, 50, 300));
+/// assert_eq!(p.picard_first_below, 0.5);
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[non_exhaustive]
+pub struct Params {
+    /// Picard's thresholds.
+    pub picard: PicardParams,
+    /// Coated Newton's thresholds.
+    pub newton: NewtonParams,
+    /// Bare active-set iterations without a new best residual after which it
+    /// is stagnant (default 300: its residual is not monotone while the
+    /// contact set changes).
+    pub active_set_patience: usize,
+    /// `auto` runs Picard first when the contraction estimate `L` is below
+    /// this (default 0.5), else Newton first ([`crate::method::auto`]).
+    pub picard_first_below: f64,
+}
+
+/// Picard's thresholds.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[non_exhaustive]
+pub struct PicardParams {
+    /// Steps without a new best residual after which it is stagnant (default 50).
+    pub patience: usize,
+    /// Growth of the residual over its best value that counts as divergence (default 1e3).
+    pub blow_up: f64,
+    /// Consecutive increases of the residual that count as divergence (default 8).
+    pub rises: usize,
+}
+
+/// Coated Newton's thresholds.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[non_exhaustive]
+pub struct NewtonParams {
+    /// Steps without a new best residual after which it is stagnant (default
+    /// 50; Newton's residual falls at every accepted step).
+    pub patience: usize,
+    /// Halvings of the line search before giving up (default 60).
+    pub max_halvings: usize,
+}
+
+impl Default for PicardParams {
+    fn default() -> Self {
+        PicardParams {
+            patience: 50,
+            blow_up: 1e3,
+            rises: 8,
+        }
+    }
+}
+
+impl Default for NewtonParams {
+    fn default() -> Self {
+        NewtonParams {
+            patience: 50,
+            max_halvings: 60,
+        }
+    }
+}
+
+impl Default for Params {
+    fn default() -> Self {
+        Params {
+            picard: PicardParams::default(),
+            newton: NewtonParams::default(),
+            active_set_patience: 300,
+            picard_first_below: 0.5,
+        }
+    }
+}
