@@ -315,3 +315,25 @@ fn coated_newton_stops_by_the_shared_rule() {
         Termination::Converged
     );
 }
+
+#[test]
+fn preconditioned_active_set_agrees_with_plain_polonsky_keer() {
+    // Same bare solution to the stopping residual, in fewer iterations.
+    let scene = Scene::table1(Face::Clamped, 0.0);
+    let mut opts = at(1.0 / 32.0);
+    let pre = solve(&scene, &opts).unwrap();
+    opts.params.active_set_precond = false;
+    let plain = solve(&scene, &opts).unwrap();
+    assert_eq!(pre.attempts.last().unwrap().method, Scheme::ActiveSet);
+    let qmax = plain.pressure.iter().cloned().fold(0.0, f64::max);
+    for (a, b) in pre.pressure.iter().zip(&plain.pressure) {
+        assert!((a - b).abs() <= 1e-8 * qmax, "{a} vs {b}");
+    }
+    assert!((pre.force / plain.force - 1.0).abs() < 1e-9);
+    assert!(
+        2 * pre.iterations < plain.iterations,
+        "{} vs {}",
+        pre.iterations,
+        plain.iterations
+    );
+}

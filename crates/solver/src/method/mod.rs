@@ -17,6 +17,7 @@ mod driver;
 pub mod newton;
 mod params;
 pub mod picard;
+mod precond;
 mod report;
 
 pub use driver::{Outcome, Termination};

@@ -11,10 +11,17 @@
 //!   restarted whenever nodes enter contact, and nodes whose pressure goes
 //!   negative leave it. Once the contact set is fixed it is plain CG on
 //!   `C_AA q = g_A`, so it converges to the tolerance like a Newton step.
+//!   The CG is preconditioned by the square root of the grid Laplacian
+//!   (`precond.rs`, spectrally close to `C^{-1}`): measured on the bare
+//!   clamped Table 1 scene, 57 -> 16 iterations at `h = 1/64` and 74 -> 17 at
+//!   `h = 1/128`, nearly independent of `h`. A node entering contact then
+//!   starts at the local estimate `-u_p / c_pp` (the unpreconditioned step
+//!   length `tau` has other units).
 
 use wedgecontact_kernel::Par;
 
 use super::driver::{drive, Iteration};
+use super::precond::SqrtLaplacian;
 use super::{pcg, Control, NewtonParams, Outcome, Params, Problem};
 use crate::error::Result;
 
@@ -33,6 +40,9 @@ pub fn run(prob: &Problem, ctl: &Control, params: &Params, q0: Option<&[f64]>) -
             prob,
             par: ctl.par,
             patience: params.active_set_patience,
+            precond: params
+                .active_set_precond
+                .then(|| SqrtLaplacian::new(prob.op.grid())),
         };
         drive(&method, ctl, q0)
     }
@@ -163,6 +173,8 @@ struct ActiveSet<'a> {
     prob: &'a Problem<'a>,
     par: Par,
     patience: usize,
+    /// Preconditioner of the CG on the contact set (`None`: plain PK).
+    precond: Option<SqrtLaplacian>,
 }
 
 /// Pressure, `C q`, the conjugate direction and its memory.
@@ -216,11 +228,23 @@ impl Iteration for ActiveSet<'_> {
             s.cq = prob.op.mul(q, self.par);
             return true;
         }
-        let g_new: f64 = (0..n).filter(|&p| q[p] > 0.0).map(|p| u[p] * u[p]).sum();
+        // z: the (preconditioned) gradient on the contact set
+        let z: Vec<f64> = match &self.precond {
+            None => u.clone(),
+            Some(m) => {
+                let ua: Vec<f64> = (0..n)
+                    .map(|p| if q[p] > 0.0 { u[p] } else { 0.0 })
+                    .collect();
+                let mut z = vec![0.0; n];
+                m.apply(&ua, &mut z);
+                z
+            }
+        };
+        let g_new: f64 = (0..n).filter(|&p| q[p] > 0.0).map(|p| u[p] * z[p]).sum();
         let ratio = if s.conjugate { g_new / s.g_old } else { 0.0 };
         let t = &mut s.t;
         for p in 0..n {
-            t[p] = if q[p] > 0.0 { u[p] + ratio * t[p] } else { 0.0 };
+            t[p] = if q[p] > 0.0 { z[p] + ratio * t[p] } else { 0.0 };
         }
         s.g_old = g_new;
         let rt = prob.op.mul(t, self.par);
@@ -240,7 +264,10 @@ impl Iteration for ActiveSet<'_> {
         s.conjugate = true;
         for p in (0..n).filter(|&p| prob.allowed(p)) {
             if q[p] == 0.0 && u[p] < 0.0 {
-                q[p] = -tau * u[p];
+                q[p] = match self.precond {
+                    None => -tau * u[p],
+                    Some(_) => -u[p] / prob.op.diag(p),
+                };
                 s.conjugate = false;
             }
         }

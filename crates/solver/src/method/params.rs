@@ -9,6 +9,7 @@ use serde::{Deserialize, Serialize};
 /// let p = Params::default();
 /// assert_eq!((p.picard.patience, p.newton.patience, p.active_set_patience), (50, 50, 300));
 /// assert_eq!(p.picard_first_below, 0.5);
+/// assert!(p.active_set_precond);
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[non_exhaustive]
@@ -21,6 +22,10 @@ pub struct Params {
     /// is stagnant (default 300: its residual is not monotone while the
     /// contact set changes).
     pub active_set_patience: usize,
+    /// Precondition the bare active-set CG by the square root of the grid
+    /// Laplacian (default true; false: plain Polonsky-Keer, whose iterations
+    /// grow like `h^-1/2`).
+    pub active_set_precond: bool,
     /// `auto` runs Picard first when the contraction estimate `L` is below
     /// this (default 0.5), else Newton first ([`crate::method::auto`]).
     pub picard_first_below: f64,
@@ -74,6 +79,7 @@ impl Default for Params {
             picard: PicardParams::default(),
             newton: NewtonParams::default(),
             active_set_patience: 300,
+            active_set_precond: true,
             picard_first_below: 0.5,
         }
     }
