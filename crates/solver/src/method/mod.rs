@@ -5,7 +5,7 @@
 //! ```
 //!
 //! One driver (`driver.rs`) runs every method: it owns the cancel check, the
-//! residual history and the stopping rule ([`Termination::judge`]); a method
+//! residual history and the stopping rule (`Termination::judge`); a method
 //! ([`picard`], [`newton`]) only supplies its start, its step and its
 //! residual. The data of the problem ([`Problem`]) are apart from the run
 //! control ([`Control`]) and the methods' thresholds ([`Params`]). Only
