@@ -143,7 +143,11 @@ def test_solution_api(sol_a05):
     assert isinstance(s.iterations, int) and s.iterations >= 1
     assert isinstance(s.residuals, np.ndarray) and s.residuals[-1] <= 1e-10
     assert s.method in ("picard", "newton")
-    assert isinstance(s.attempts, list) and all(isinstance(a, str) for a in s.attempts)
+    assert isinstance(s.attempts, list) and all(isinstance(a, wc.Attempt) for a in s.attempts)
+    last = s.attempts[-1]
+    assert last.termination == "converged" and last.h == s.h
+    assert last.iterations == s.iterations and last.residual <= 1e-10
+    assert s.solves == 1
     assert set(s.timings) >= {"kernel", "assembly", "iteration", "total"}
     assert all(isinstance(v, float) and v >= 0 for v in s.timings.values())
     assert s.no_contact is False
@@ -224,6 +228,9 @@ def test_convergence_error_for_picard_on_a_stiff_scene():
     e = info.value
     assert isinstance(e, RuntimeError)
     assert "picard" in e.method
+    assert [a.method for a in e.attempts] == ["picard"]
+    assert e.attempts[-1].termination in ("diverged", "stagnated", "max_iter")
+    assert e.attempts[-1].h == 0.125 and e.attempts[-1].iterations == e.iterations
     assert isinstance(e.iterations, int) and e.iterations >= 0
     assert isinstance(e.residual, float) and e.residual > 0
     assert isinstance(e.hint, str) and e.hint
@@ -232,7 +239,8 @@ def test_convergence_error_for_picard_on_a_stiff_scene():
 def test_convergence_error_pickles():
     import pickle
 
-    e = wc.ConvergenceError("msg", "picard", 3, 0.5, "try newton")
+    run = wc.Attempt("picard", "diverged", 3, 0.5, 1.2, 0.125)
+    e = wc.ConvergenceError("msg", "picard", 3, 0.5, "try newton", [run])
     back = pickle.loads(pickle.dumps(e))
     assert (str(back), back.method, back.iterations, back.residual, back.hint) == (
         "msg",
@@ -241,6 +249,7 @@ def test_convergence_error_pickles():
         0.5,
         "try newton",
     )
+    assert back.attempts == [run]
 
 
 @pytest.mark.parametrize(

@@ -25,7 +25,7 @@ except ImportError as exc:  # a stale install would test other code than this ch
 H = 0.125
 COMPLIANCES = [0.0, 0.01, 0.1, 0.3, 1.0]
 DELTAS = [0.01, 0.05, 0.1]
-FAILURES = ("diverged", "stagnated", "maxiter")
+FAILURES = ("diverged", "stagnated", "max_iter")
 
 
 @pytest.fixture(scope="module")

@@ -33,6 +33,7 @@ from ._fit import CoatingFit, fit_coating
 from ._kernel import Wedge, bessel_k_imag
 from ._physical import PhysicalScene, PhysicalSolution
 from ._punch import Punch
+from ._report import Attempt
 from ._solver import Scene, Solution, solve, table1
 from ._sweep import SweepResults, sweep
 
@@ -66,6 +67,7 @@ __all__ = [
     "bessel_k_imag",
     "Wedge",
     "ConvergenceError",
+    "Attempt",
     "ToleranceError",
     "DomainError",
     "Punch",

@@ -3,7 +3,9 @@
 from __future__ import annotations
 
 import math
-from typing import Any, Tuple
+from typing import Any, Iterable, List, Tuple
+
+from ._report import Attempt
 
 __all__ = ["ConvergenceError", "DomainError", "IdentifiabilityError", "ToleranceError"]
 
@@ -21,6 +23,8 @@ class ConvergenceError(RuntimeError):
         Relative residual reached.
     hint : str
         What to try instead (another method, a larger tolerance, ...).
+    attempts : list of Attempt
+        Every method run that led here, as data (the last one failed).
     """
 
     def __init__(
@@ -30,17 +34,21 @@ class ConvergenceError(RuntimeError):
         iterations: int = 0,
         residual: float = float("nan"),
         hint: str = "",
+        attempts: Iterable[Any] = (),
     ) -> None:
         super().__init__(message)
         self.method = method
         self.iterations = iterations
         self.residual = residual
         self.hint = hint
+        self.attempts: List[Attempt] = [
+            a if isinstance(a, Attempt) else Attempt.from_serde(a) for a in attempts
+        ]
 
     def __reduce__(self):
         return (
             type(self),
-            (str(self), self.method, self.iterations, self.residual, self.hint),
+            (str(self), self.method, self.iterations, self.residual, self.hint, self.attempts),
         )
 
 

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from typing import Any, Dict
 
@@ -22,6 +23,8 @@ def clean(v: Any) -> Any:
         return {k: clean(x) for k, x in v.items()}
     if isinstance(v, (list, tuple)):
         return [clean(x) for x in v]
+    if dataclasses.is_dataclass(v) and not isinstance(v, type):
+        return clean(dataclasses.asdict(v))
     return v
 
 

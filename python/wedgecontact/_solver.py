@@ -23,6 +23,7 @@ from ._arrays import (
 from ._errors import ToleranceError
 from ._kernel import Wedge
 from ._punch import Punch
+from ._report import Attempt
 from ._scene import SceneLike
 
 __all__ = ["Scene", "Solution", "solve", "table1"]
@@ -258,7 +259,9 @@ class Solution:
     iterations : int
     residuals : 1-D float64 array, relative residual after each iteration.
     method : str, ``"picard"`` or ``"newton"``.
-    attempts : list of str, what was tried.
+    attempts : list of Attempt, every method run on the finest grid, as data
+        (method, termination, iterations, residual, contraction L, h).
+    solves : int, inner solves on the finest grid (more than one under force control).
     error_estimate : float, estimated relative error of P (of delta under force
         control) from the last grids (NaN with one grid); it brackets the error.
     estimate_rule : str, how it was estimated: "fitted", "clipped", "preasymptotic",
@@ -287,7 +290,8 @@ class Solution:
     iterations: int
     residuals: NDArray[np.float64]
     method: str
-    attempts: List[str]
+    attempts: List[Attempt]
+    solves: int
     error_estimate: float
     estimate_rule: str
     estimate_order: float
@@ -353,6 +357,8 @@ def _from_serde(name: str, value: Any, shape: Tuple[int, int]) -> Any:
         return (value["x_lo"], value["x_hi"], -value["y_half"], value["y_half"])
     elif name == "levels":
         return [tuple(level) for level in value]
+    elif name == "attempts":
+        return [Attempt.from_serde(a) for a in value]
     else:
         return value
     if name in ("pressure", "contact"):

@@ -6,7 +6,8 @@ use pyo3::exceptions::{PyRuntimeError, PyValueError};
 use pyo3::prelude::*;
 use wedgecontact_kernel::KernelError;
 
-/// `wedgecontact.ConvergenceError(message, method, iterations, residual, hint)`,
+/// `wedgecontact.ConvergenceError(message, method, iterations, residual, hint, attempts)`
+/// (`attempts`: the serde forms of the method runs),
 /// defined in Python (`wedgecontact/_errors.py`) so that it pickles and has
 /// documented attributes.
 pub fn convergence_err(
@@ -16,12 +17,20 @@ pub fn convergence_err(
     iterations: usize,
     residual: f64,
     hint: String,
+    attempts: Py<PyAny>,
 ) -> PyErr {
     let build = || -> PyResult<PyErr> {
         let cls = py
             .import("wedgecontact._errors")?
             .getattr("ConvergenceError")?;
-        let value = cls.call1((message.clone(), method, iterations, residual, hint))?;
+        let value = cls.call1((
+            message.clone(),
+            method,
+            iterations,
+            residual,
+            hint,
+            attempts,
+        ))?;
         Ok(PyErr::from_value(value))
     };
     build().unwrap_or_else(|_| PyRuntimeError::new_err(message))

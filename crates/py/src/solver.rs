@@ -30,6 +30,7 @@ pub fn solver_err(py: Python<'_>, e: SolverError) -> PyErr {
             iterations,
             residual,
             ref hint,
+            ref attempts,
         } => convergence_err(
             py,
             e.to_string(),
@@ -37,6 +38,7 @@ pub fn solver_err(py: Python<'_>, e: SolverError) -> PyErr {
             iterations,
             residual,
             hint.clone(),
+            to_py(py, attempts).map_or_else(|_| py.None(), Bound::unbind),
         ),
         SolverError::Interrupted => PyKeyboardInterrupt::new_err("solve interrupted"),
         SolverError::TooLarge { .. } => PyValueError::new_err(format!(
@@ -142,6 +144,7 @@ fn options(
         domain: domain.map_or(Ok(defaults.domain), domain_arg)?,
         cancel: None,
         cache: crate::cache::DEFAULT.clone(),
+        ..defaults
     })
 }
 
@@ -312,7 +315,7 @@ pub fn py_table1<'py>(
                 d.set_item("force_rel", r.force_rel)?;
                 d.set_item("h", r.solution.h)?;
                 d.set_item("error_estimate", r.solution.error_estimate)?;
-                d.set_item("method", r.solution.method.clone())?;
+                d.set_item("method", r.solution.method.to_string())?;
                 d.set_item("iterations", r.solution.iterations)?;
                 d.set_item("timings", to_py(py, &r.solution.timings)?)?;
                 d.set_item("error", py.None())?;

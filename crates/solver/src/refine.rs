@@ -229,7 +229,7 @@ fn add(t: &mut Timings, s: &Timings) {
 struct History {
     start: Instant,
     timings: Timings,
-    attempts: Vec<String>,
+    attempts: Vec<crate::method::Attempt>,
     levels: Vec<(f64, f64)>,
     /// A flat punch's grid without the rim correction was solved: its `P(h)`
     /// is irregular, so no estimate holds.
@@ -275,6 +275,7 @@ impl History {
             residuals: sol.residuals,
             method: sol.method,
             attempts: self.attempts.clone(),
+            solves: sol.solves,
             error_estimate: est.error,
             estimate_rule: est.rule,
             estimate_order: est.order,

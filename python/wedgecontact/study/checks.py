@@ -1,11 +1,10 @@
 """Independent checks (numpy): the operator assembled here, the complementarity
-residual, Picard's local contraction; and the classification of runs (the
-regexes that read the method reports live here, in one place)."""
+residual, Picard's local contraction; and the classification of runs from
+their typed reports (``Attempt``)."""
 
 from __future__ import annotations
 
 import math
-import re
 import time
 from typing import Any, Callable, Dict, List, Optional, Sequence, Tuple
 
@@ -13,6 +12,7 @@ import numpy as np
 
 from .._errors import ConvergenceError
 from .._kernel import Wedge
+from .._report import Attempt
 from .._solver import Scene, Solution, solve
 
 # --------------------------------------------------------------------------
@@ -118,29 +118,31 @@ def picard_rho(scene: Scene, sol: Solution, C: Optional[np.ndarray] = None) -> f
 # Stability sweep
 # --------------------------------------------------------------------------
 
-_TERM = re.compile(r"(Diverged|Stagnated|MaxIter)")
-_LEST = re.compile(r"L = ([0-9.eE+-]+|inf)")
+def _last_contraction(attempts: Sequence[Attempt]) -> Optional[float]:
+    """Picard's contraction estimate ``L`` from the last run that made one."""
+    known = [a.contraction for a in attempts if a.contraction is not None]
+    return known[-1] if known else None
 
 
 def classify(scene: Scene, h: float, method: str, max_iter: Optional[int] = None) -> Dict[str, Any]:
     """Run one solve and classify it: status ``converged`` (with iterations),
-    ``diverged``/``stagnated``/``maxiter`` (ConvergenceError), ``invalid``
+    ``diverged``/``stagnated``/``max_iter`` (ConvergenceError: the last
+    attempt's termination), ``invalid``
     (ValueError, e.g. picard at A = 0) or ``error:<type>`` (anything else: a bug)."""
     t0 = time.perf_counter()
     rec: Dict[str, Any] = {"method": method}
     try:
         sol = solve(scene, h=h, method=method, max_iter=max_iter)
     except ConvergenceError as e:
-        m = _TERM.findall(str(e.method))
         rec.update(
-            status=(m[-1].lower() if m else "failed"),
+            status=(e.attempts[-1].termination if e.attempts else "failed"),
             iterations=e.iterations,
             residual=e.residual,
             message=str(e.method),
         )
-        le = _LEST.findall(str(e.method))
-        if le:
-            rec["L"] = float(le[-1])
+        L = _last_contraction(e.attempts)
+        if L is not None:
+            rec["L"] = L
     except ValueError as e:
         rec.update(status="invalid", message=str(e))
     except Exception as e:
@@ -151,12 +153,12 @@ def classify(scene: Scene, h: float, method: str, max_iter: Optional[int] = None
             iterations=sol.iterations,
             force=sol.force,
             used=sol.method,
-            attempts=list(sol.attempts),
+            attempts=[str(a) for a in sol.attempts],
             solution=sol,
         )
-        le = _LEST.findall(" ".join(sol.attempts))
-        if le:
-            rec["L"] = float(le[-1])
+        L = _last_contraction(sol.attempts)
+        if L is not None:
+            rec["L"] = L
     rec["seconds"] = time.perf_counter() - t0
     return rec
 

@@ -131,7 +131,7 @@ def contact_section(out: str, quick: bool, prog: _Progress) -> Dict[str, Any]:
 STATUS_CODE = {
     "converged": 0,
     "slow": 1,
-    "maxiter": 2,
+    "max_iter": 2,
     "stagnated": 3,
     "diverged": 4,
     "invalid": 5,
@@ -176,7 +176,7 @@ def stability_section(out: str, quick: bool, prog: _Progress) -> Dict[str, Any]:
                     "converged": str(rec.get("iterations", "")),
                     "diverged": "D",
                     "stagnated": "S",
-                    "maxiter": "M",
+                    "max_iter": "M",
                     "invalid": "n/a",
                 }.get(rec["status"], "?")
                 if m == "picard" and "rho" in c and math.isfinite(c["rho"]):
