@@ -154,6 +154,15 @@ def render_markdown(res: Dict[str, Any]) -> str:
     for m in methods:
         ok, n = total[m]
         lines.append(f"- {m}: {ok} of {n} applicable cells converged and verified")
+    if "picard" in methods:
+        conv = [c for c in _all_cells(res) if c["picard"]["status"] == "converged"]
+        fail = [c for c in _all_cells(res) if c["picard"]["status"] not in ("converged", "invalid")]
+        rho = [c.get("rho", math.nan) for c in conv], [c.get("rho", math.nan) for c in fail]
+        lines.append(
+            f"- picard's local contraction factor rho at the solution: {len(conv)} converged "
+            f"cells, rho <= {max(rho[0], default=math.nan):.2g}; {len(fail)} failed cells, "
+            f"rho >= {min(rho[1], default=math.nan):.2g} (spec section 5: rho > 1 repels)"
+        )
     wrong = [
         (case["face"], case["alpha"], c["compliance"], c["delta"], m)
         for case in res["cases"]
@@ -168,6 +177,10 @@ def render_markdown(res: Dict[str, Any]) -> str:
     )
     lines.append("")
     return "\n".join(lines)
+
+
+def _all_cells(res: Dict[str, Any]) -> list:
+    return [c for case in res["cases"] for c in case["cells"]]
 
 
 def _jsonable(v: Any) -> Any:
