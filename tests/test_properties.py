@@ -3,7 +3,7 @@
 import math
 
 import numpy as np
-from hypothesis import HealthCheck, given, settings
+from hypothesis import HealthCheck, example, given, settings
 from hypothesis import strategies as st
 
 import wedgecontact as wc
@@ -54,6 +54,8 @@ faces = st.sampled_from(["sliding", "clamped", "free"])
     dz=st.floats(-2.0, 2.0),
     c=st.floats(0.2, 5.0),
 )
+# a subnormal dz once gave NaN (the s-grid's softplus scale overflowed)
+@example(face="sliding", frac=0.75, r=1.0, x=1.0, dz=2.2250738585e-313, c=1.0)
 def test_k_star_symmetric_and_homogeneous(face, frac, r, x, dz, c):
     alpha = frac * (2 * math.pi if face == "free" else math.pi)
     w = wc.Wedge(alpha, 0.3, face)

@@ -198,16 +198,16 @@ def test_below_the_limit_the_cli_exits_with_the_message(face: str, tmp_path: Pat
 
 
 def test_study_thin_classifies_and_verifies_one_cell(tmp_path: Path):
-    from wedgecontact import _study_thin
+    from wedgecontact.study import thin_sections
 
-    res = _study_thin.stability_thin(
+    res = thin_sections.stability_thin(
         cases=[("free", 0.2, 1 / 8)], compliances=[0.1], deltas=[0.01], methods=("newton", "auto")
     )
     (cell,) = res["cases"][0]["cells"]
     assert cell["auto"]["status"] == "converged" and cell["auto"]["verified"] is True
-    assert cell["auto"]["check"]["residual"] <= _study_thin.RESIDUAL_MAX
+    assert cell["auto"]["check"]["residual"] <= thin_sections.RESIDUAL_MAX
     assert cell["newton"]["rel_diff_force"] < 1e-9
-    md = _study_thin.render_markdown(res)
+    md = thin_sections.render_markdown(res)
     assert "## free, alpha = 0.2, h = 1/8" in md
     assert f"res {cell['auto']['check']['residual']:.1e}" in md
-    json.dumps(_study_thin._jsonable(res), allow_nan=False)  # the JSON the script writes
+    json.dumps(thin_sections._jsonable(res), allow_nan=False)  # the JSON the script writes

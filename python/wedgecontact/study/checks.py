@@ -118,6 +118,7 @@ def picard_rho(scene: Scene, sol: Solution, C: Optional[np.ndarray] = None) -> f
 # Stability sweep
 # --------------------------------------------------------------------------
 
+
 def _last_contraction(attempts: Sequence[Attempt]) -> Optional[float]:
     """Picard's contraction estimate ``L`` from the last run that made one."""
     known = [a.contraction for a in attempts if a.contraction is not None]

@@ -125,7 +125,9 @@ def _summary(res: Dict[str, Any]) -> str:
         L.append("|---|---|---|---|---|---|---|---|---|---|")
         for face, cells in s["faces"].items():
             pc = sum(1 for q in cells if q["picard"]["status"] == "converged")
-            pf = [q for q in cells if q["picard"]["status"] in ("diverged", "stagnated", "max_iter")]
+            pf = [
+                q for q in cells if q["picard"]["status"] in ("diverged", "stagnated", "max_iter")
+            ]
             pf_small = sum(1 for q in pf if q.get("rho", math.inf) <= 1)
             pc_big = sum(
                 1 for q in cells if q["picard"]["status"] == "converged" and q.get("rho", 0) > 1

@@ -90,11 +90,14 @@ impl SGrid {
         // limit) or when asked for (`log_only`, the previous route).
         // The softplus map for each gamma: (nodes, s1, tau range).
         let (s_min, s_max) = (t_min.exp(), t_max.exp());
+        // A grid for |dz| <= dz_soft also serves |dz| <= dz_max; the floor keeps
+        // s1 finite for subnormal dz (cos(dz s) is then 1 to 1e-12 on the range).
+        let dz_soft = dz_max.max(1e-6 / s_max);
         let best = GAMMAS
             .iter()
             .filter(|_| dz_max > 0.0 && !log_only)
             .map(|&gamma| {
-                let s1 = gamma * (lt + 3.0) / (dz_max * d_small);
+                let s1 = gamma * (lt + 3.0) / (dz_soft * d_small);
                 let h = 2.0 * PI * d_small / ((1.0 + gamma) * (lt + 3.0));
                 let (a, b) = (inv_softplus(s_min / s1), inv_softplus(s_max / s1));
                 (((b - a) / h).ceil() as usize + 1, s1, a, b)
@@ -276,6 +279,17 @@ mod tests {
                 let e = laplace_cosine(sg, a, dz).abs() * a;
                 assert!(e < tol, "{} nodes, a = {a}, dz = {dz}: {e:e}", sg.len());
             }
+        }
+    }
+
+    #[test]
+    fn tiny_dz_gives_finite_nodes() {
+        // A subnormal dz once overflowed s1 and left a single NaN node.
+        for dz in [f64::from_bits(1), 2.2250738585e-313, 1e-300, 1e-30] {
+            let sg = SGrid::new(2.0, dz, 1.2, 1e-10, 16.0, false);
+            assert!(sg.len() > 10 && sg.s.iter().chain(&sg.w).all(|v| v.is_finite()));
+            let e = laplace_cosine(&sg, 2.0, dz).abs() * 2.0;
+            assert!(e < 1e-10, "dz = {dz:e}: {e:e}");
         }
     }
 

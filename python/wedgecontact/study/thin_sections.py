@@ -25,8 +25,8 @@ import os
 import time
 from typing import Any, Callable, Dict, Optional, Sequence, Tuple
 
-from ._solver import Scene
-from .study import stability_sweep
+from .._solver import Scene
+from .checks import stability_sweep
 
 __all__ = ["THIN_CASES", "stability_thin", "render_markdown", "main"]
 
@@ -111,7 +111,7 @@ def render_markdown(res: Dict[str, Any]) -> str:
     lines = [
         "# Stability at thin apertures",
         "",
-        "Written by `scripts/study_thin.py` (`wedgecontact._study_thin`); every number",
+        "Written by `scripts/study_thin.py` (`wedgecontact.study.thin_sections`); every number",
         "below is from that run. Each cell: the method's outcome at that",
         "(compliance A, delta) on the Table 1 scene (nu 0.3, beta 0.4, lam 1, eps 0.5,",
         "a0 0.3, b0 0.05) with the given face and aperture, at fixed h; for a converged",
