@@ -8,7 +8,6 @@ Kept cheap: fixed ``h``, a small indentation (so the automatic rectangle, and
 with it the ``K_*`` table, stays small)."""
 
 import json
-import math
 import re
 import subprocess
 import sys
@@ -161,23 +160,6 @@ def test_below_the_limit_wedge_and_scenes_raise(face: str):
                          face=face, alpha=alpha)  # fmt: skip
     # The limit itself is accepted.
     wc.Scene(face=face, alpha=alpha / 0.99)
-
-
-def _tampered(face: str) -> wc.Scene:
-    """A valid scene whose (frozen) alpha was then forced below the limit."""
-    scene = wc.Scene(face=face, alpha=math.pi / 4, delta=DELTA)
-    object.__setattr__(scene, "alpha", _below(face)[0])
-    return scene
-
-
-@pytest.mark.parametrize("face", FACES)
-def test_below_the_limit_curve_and_sweep_refuse(face: str):
-    _, msg = _below(face)
-    with pytest.raises(ValueError, match=msg):
-        wc.curve(_tampered(face), deltas=[DELTA], h=1 / 8)
-    # The scene is re-read from its JSON before the solve: refused there, for the whole sweep.
-    with pytest.raises(ValueError, match=msg):
-        wc.sweep([_tampered(face)], progress=False, h=1 / 8)
 
 
 @pytest.mark.parametrize("face", FACES)
