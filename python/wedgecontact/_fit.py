@@ -14,9 +14,9 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from . import _core
 from ._arrays import as_real, as_real_array
 from ._physical import PhysicalScene
+from ._scene import SceneLike
 from ._solver import Scene
 
 __all__ = ["CoatingFit", "fit_coating"]
@@ -184,20 +184,9 @@ def fit_coating(
     tol = as_real(tol, "tol")
     if h is not None:
         h = as_real(h, "h")
-    if isinstance(scene, PhysicalScene):
-        raw = _core.fit_coating_physical(
-            object.__getattribute__(scene, "_native"), d, p, list(fit), w, tol, h
-        )
-        dim = raw["dimensionless"]
-        fitted: Scene | PhysicalScene = PhysicalScene.from_json(raw["scene_json"])
-        units = "SI"
-    elif isinstance(scene, Scene):
-        native = object.__getattribute__(scene, "_native_scene")
-        raw = dim = _core.fit_coating(native, d, p, list(fit), w, tol, h)
-        fitted = scene.replace(compliance=raw["compliance"], beta=raw["beta"])
-        units = "dimensionless"
-    else:
+    if not isinstance(scene, SceneLike):
         raise TypeError(f"scene must be a Scene or PhysicalScene, got {type(scene).__name__}")
+    raw, dim, fitted = scene._fit_coating(d, p, list(fit), w, tol, h)
     cov = np.array(raw["covariance"], dtype=np.float64)
     arrays = (cov, dim["residuals"], raw["forces_fitted"], d.copy(), p.copy())
     for a in arrays:
@@ -216,5 +205,5 @@ def fit_coating(
         h=float(dim["h"]),
         error_estimate=float(dim["error_estimate"]),
         residual_std=float(dim["residual_std"]),
-        units=units,
+        units=scene.units,
     )

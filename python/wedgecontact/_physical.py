@@ -6,7 +6,7 @@ from __future__ import annotations
 import dataclasses
 import json
 import math
-from typing import TYPE_CHECKING, Any, ClassVar, Dict, Optional, Tuple
+from typing import TYPE_CHECKING, Any, ClassVar, Dict, List, Optional, Tuple
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -212,6 +212,13 @@ class PhysicalScene:
         if delta is not None:
             return self.replace(delta=delta, P=None, H=None)
         return self.replace(P=force, delta=None, gamma=0.0)
+
+    def _fit_coating(
+        self, deltas: Any, forces: Any, fit: List[str], weights: Any, tol: float, h: Any
+    ) -> Tuple[Dict[str, Any], Dict[str, Any], "PhysicalScene"]:
+        """The Rust fit on this scene: (raw result, its dimensionless part, fitted scene)."""
+        raw = _core.fit_coating_physical(self._native, deltas, forces, fit, weights, tol, h)
+        return raw, raw["dimensionless"], PhysicalScene.from_json(raw["scene_json"])
 
 
 class PhysicalSolution:

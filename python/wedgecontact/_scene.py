@@ -3,7 +3,7 @@ that :class:`Scene` (dimensionless) and :class:`PhysicalScene` (SI units) share.
 
 from __future__ import annotations
 
-from typing import Any, ClassVar, Dict, Optional, Protocol, runtime_checkable
+from typing import Any, ClassVar, Dict, List, Optional, Protocol, Tuple, runtime_checkable
 
 from ._arrays import DomainArg, MethodArg
 
@@ -38,6 +38,12 @@ class SceneLike(Protocol):
         self, *, delta: Optional[float] = None, force: Optional[float] = None
     ) -> SceneLike:
         """A copy under displacement control at ``delta`` or force control at ``force``."""
+
+    def _fit_coating(
+        self, deltas: Any, forces: Any, fit: List[str], weights: Any, tol: float, h: Any
+    ) -> Tuple[Dict[str, Any], Dict[str, Any], SceneLike]:
+        """The Rust coating fit on this scene (for :func:`wedgecontact.fit_coating`):
+        the raw result, its dimensionless part and the fitted scene."""
 
     def to_json(self) -> str:
         """The Rust crate's serde JSON of the scene."""

@@ -189,6 +189,14 @@ class Scene:
         """A copy with some fields changed (validated again)."""
         return dataclasses.replace(self, **changes)
 
+    def _fit_coating(
+        self, deltas: Any, forces: Any, fit: List[str], weights: Any, tol: float, h: Any
+    ) -> Tuple[Dict[str, Any], Dict[str, Any], "Scene"]:
+        """The Rust fit on this scene: (raw result, its dimensionless part, fitted scene)."""
+        native = object.__getattribute__(self, "_native_scene")
+        raw = _core.fit_coating(native, deltas, forces, fit, weights, tol, h)
+        return raw, raw, self.replace(compliance=raw["compliance"], beta=raw["beta"])
+
     def to_dict(self) -> Dict[str, Any]:
         """The fields as a dict (``lam = inf`` stays a float; the punch as
         :meth:`Punch.to_dict`, left out when None)."""
