@@ -1,4 +1,5 @@
-//! Explicit parallelism: every batch entry point takes a [`Par`].
+//! Explicit parallelism: every batch entry point takes a [`Par`]; and the
+//! fixed-order reduction [`dot`] that keeps threads' bits identical.
 
 use rayon::prelude::*;
 
@@ -28,4 +29,32 @@ where
             .enumerate()
             .for_each(|(i, o)| *o = f(i)),
     }
+}
+
+/// `sum a_i b_i` in four interleaved partial sums: vectorisable (a single
+/// running sum is bound by the latency of one add per term), and in a fixed
+/// order, so every thread and every caller gets the same bits. Extra entries
+/// of the longer slice are ignored.
+///
+/// ```
+/// use wedgecontact_kernel::par::dot;
+/// let a = [1.0, 2.0, 3.0, 4.0, 5.0];
+/// assert_eq!(dot(&a, &a), 55.0);
+/// ```
+#[inline]
+pub fn dot(a: &[f64], b: &[f64]) -> f64 {
+    let (ca, cb) = (a.chunks_exact(4), b.chunks_exact(4));
+    let tail: f64 = ca
+        .remainder()
+        .iter()
+        .zip(cb.remainder())
+        .map(|(x, y)| x * y)
+        .sum();
+    let mut acc = [0.0f64; 4];
+    for (x, y) in ca.zip(cb) {
+        for l in 0..4 {
+            acc[l] += x[l] * y[l];
+        }
+    }
+    (acc[0] + acc[1]) + (acc[2] + acc[3]) + tail
 }

@@ -26,6 +26,7 @@
 use rayon::prelude::*;
 use std::sync::Arc;
 use std::time::Instant;
+use wedgecontact_kernel::par::dot;
 use wedgecontact_kernel::wedge::{KStarTable, WedgeOptions};
 use wedgecontact_kernel::Par;
 
@@ -182,26 +183,6 @@ where
             .enumerate()
             .for_each_init(|| fft.work(), |w, (i, c)| f(w, i, c)),
     }
-}
-
-/// `sum_k a_k b_k` in four interleaved partial sums (vectorisable; the
-/// order is fixed, so every thread gets the same bits).
-#[inline]
-fn dot(a: &[f64], b: &[f64]) -> f64 {
-    let mut s = [0.0; 4];
-    let (ca, cb) = (a.chunks_exact(4), b.chunks_exact(4));
-    let tail: f64 = ca
-        .remainder()
-        .iter()
-        .zip(cb.remainder())
-        .map(|(x, y)| x * y)
-        .sum();
-    for (x, y) in ca.zip(cb) {
-        for l in 0..4 {
-            s[l] += x[l] * y[l];
-        }
-    }
-    (s[0] + s[1]) + (s[2] + s[3]) + tail
 }
 
 /// The influence operator on one grid.

@@ -9,8 +9,9 @@ use super::conical::ConicalPart;
 use super::face::{Face, Mode};
 use super::fredholm::PsiPart;
 use super::proxy;
-use super::sgrid::{bessel_rows, dot, Rows, SGrid, S_BLOCK};
+use super::sgrid::{bessel_rows, Rows, SGrid, S_BLOCK};
 use crate::error::{check, KernelError, Result};
+use crate::par::dot;
 use crate::par::{fill, Par};
 use rayon::prelude::*;
 

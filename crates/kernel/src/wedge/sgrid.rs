@@ -30,6 +30,7 @@
 use super::fredholm::PsiPart;
 use super::kseries::{self, Order};
 use crate::bessel::k_imag_scaled_unchecked;
+use crate::par::dot;
 use faer::linalg::matmul::matmul;
 use faer::{Accum, MatMut, MatRef};
 use std::f64::consts::PI;
@@ -184,26 +185,6 @@ impl Rows {
         let n = self.n;
         dot(&self.b[k * n..(k + 1) * n], &other.y[k * n..(k + 1) * n])
     }
-}
-
-/// `sum a_i b_i` with four independent partial sums (a single running sum is
-/// bound by the latency of one add per term); a fixed order, so deterministic.
-#[inline]
-pub(crate) fn dot(a: &[f64], b: &[f64]) -> f64 {
-    let (ca, cb) = (a.chunks_exact(4), b.chunks_exact(4));
-    let tail: f64 = ca
-        .remainder()
-        .iter()
-        .zip(cb.remainder())
-        .map(|(x, y)| x * y)
-        .sum();
-    let mut acc = [0.0f64; 4];
-    for (x, y) in ca.zip(cb) {
-        for l in 0..4 {
-            acc[l] += x[l] * y[l];
-        }
-    }
-    (acc[0] + acc[1]) + (acc[2] + acc[3]) + tail
 }
 
 /// Bessel table and its image under `Q` for one radius.
