@@ -1,6 +1,6 @@
 //! Trapezoid rule on a horizontal line through (or just below) the saddle.
 //!
-//! Region (see `mod.rs`): `x >= nu`, `x > 2` (outside the series), and the
+//! Region (see `mod.rs`): `x >= nu`, `x > 1` (outside the series), and the
 //! turning-point band `x < nu` with `Phi(nu, x) < PHI_SADDLE`, where
 //! `Phi = nu acosh(nu/x) - sqrt(nu^2 - x^2)`.
 //!
