@@ -91,8 +91,14 @@ fn inv_r_quadrant(u: f64, v: f64) -> f64 {
 /// `Int (1/R + K_*)(1, x, dz) dx ddz` over `[x_lo, 1 + k t] x [-k t, k t]`, `t = alpha`:
 /// `M0(1)` truncated to a box of `k` layer thicknesses around the point.
 fn moment(w: &Wedge, x_lo: f64, k: f64) -> f64 {
+    moments(w, x_lo, &[k])[0]
+}
+
+/// [`moment`] for nested boxes `ks` (powers of 2, so that every box edge is a
+/// panel edge), from one batch of `K_*` on the largest.
+fn moments(w: &Wedge, x_lo: f64, ks: &[f64]) -> Vec<f64> {
     let t = w.alpha();
-    let e = k * t;
+    let e = t * ks.iter().cloned().fold(0.0, f64::max);
     let mut px = panels(1.0, t, x_lo);
     px.extend(panels(1.0, t, 1.0 + e));
     let (xs, wx) = nodes(&px);
@@ -104,10 +110,18 @@ fn moment(w: &Wedge, x_lo: f64, k: f64) -> f64 {
         .flat_map(|&x| std::iter::repeat(x).take(n))
         .collect();
     let dz: Vec<f64> = (0..xs.len()).flat_map(|_| zs.iter().cloned()).collect();
-    let ks = w.k_star_batch(&r, &x, &dz, Par::Rayon).unwrap();
-    let k_star: f64 = (0..ks.len()).map(|p| wx[p / n] * wz[p % n] * ks[p]).sum();
-    let one_over_r = inv_r_quadrant(1.0 - x_lo, e) + inv_r_quadrant(e, e);
-    2.0 * (k_star + one_over_r)
+    let ks_values = w.k_star_batch(&r, &x, &dz, Par::Rayon).unwrap();
+    ks.iter()
+        .map(|&k| {
+            let e = k * t;
+            let k_star: f64 = (0..ks_values.len())
+                .filter(|&p| x[p] < 1.0 + e && dz[p] < e)
+                .map(|p| wx[p / n] * wz[p % n] * ks_values[p])
+                .sum();
+            let one_over_r = inv_r_quadrant(1.0 - x_lo, e) + inv_r_quadrant(e, e);
+            2.0 * (k_star + one_over_r)
+        })
+        .collect()
 }
 
 /// `m(alpha, nu) = M0(r) / r` of the plane-strain wedge (header).
@@ -161,11 +175,36 @@ fn compressible_layer_meets_the_plane_strain_wedge() {
     // field of the clamped wedge): measured (tol 1e-10, 8 nodes, first panel
     // t/2) 9.7e-4 at 8 t, 3.4e-4 at 12 t, 1.5e-4 at 16 t.
     let (alpha, nu) = (0.2, 0.3);
-    let w = wedge(alpha, nu);
     let m = exact_m(alpha, nu);
-    let e8 = moment(&w, 0.02, 8.0) / m - 1.0;
-    let e16 = moment(&w, 0.02, 16.0) / m - 1.0;
+    let e = moments(&wedge(alpha, nu), 0.02, &[8.0, 16.0]);
+    let (e8, e16) = (e[0] / m - 1.0, e[1] / m - 1.0);
     eprintln!("nu {nu}, alpha {alpha}: M0 / m - 1 = {e8:.2e} (box 8 t), {e16:.2e} (16 t)");
     assert!(e16.abs() < 3e-4, "{e16:e}");
     assert!(e16.abs() < 0.5 * e8.abs(), "{e8:e} {e16:e}");
+}
+
+#[test]
+fn compressible_layer_meets_the_plane_strain_wedge_at_nu_zero() {
+    // nu = 0: m / alpha = 3.1843 against c = pi; measured 4.2e-5 at 16 t.
+    let (alpha, nu) = (0.2, 0.0);
+    let e16 = moment(&wedge(alpha, nu), 0.02, 16.0) / exact_m(alpha, nu) - 1.0;
+    eprintln!("nu {nu}, alpha {alpha}: M0 / m - 1 = {e16:.2e} (box 16 t)");
+    assert!(e16.abs() < 3e-4, "{e16:e}");
+}
+
+/// About 80 s (the Bessel rows at `alpha = 0.1` cost 5x those at 0.2):
+/// `cargo test --workspace --profile test --test thin_layer -- --ignored`.
+#[test]
+#[ignore]
+fn computed_ratio_tends_to_the_layer_constant_like_alpha_squared() {
+    // Measured M0 / alpha - c: 0.0814 (alpha 0.2), 0.0198 (0.1), ratio 4.12;
+    // M0 / m - 1: 1.5e-4, 1.5e-5 (box 16 t). The closed form predicts
+    // c (1 / (1 - nu) - 2/3) alpha^2 (1 + O(alpha^2)): 0.0782, 0.0195.
+    let nu = 0.3;
+    let gap = |alpha: f64| moment(&wedge(alpha, nu), 0.02, 16.0) / alpha - c_layer(nu);
+    let (g2, g1) = (gap(0.2), gap(0.1));
+    eprintln!("M0 / alpha - c: {g2:.4} (alpha 0.2), {g1:.4} (0.1)");
+    let predicted = |alpha: f64| exact_m(alpha, nu) / alpha - c_layer(nu);
+    assert!((g2 / g1 - 4.0).abs() < 0.3, "{g2} {g1}");
+    assert!((g1 / predicted(0.1) - 1.0).abs() < 0.01, "{g1}");
 }
