@@ -41,7 +41,10 @@
 //! The integral is local: `1/R + K_*` decays on the scale `t` near the point
 //! and like a power of `x` where the layer has grown thick (`x ~ 1/alpha`),
 //! so the box `|x - r|, |y| < k t` must grow with `alpha` (at `alpha = 0.2`
-//! the box `64 t` still misses 2e-4). Quadrature: Gauss-Legendre on panels
+//! the box `64 t` still misses 2.4e-4 in `M0` at `nu = 1/2`; at `nu = 0.3`,
+//! `16 t` misses 8e-5). The uniform load is the limit of a wide bump; unlike a
+//! bump (which needs `t << width << r` and has no closed form) it has an exact
+//! value at every aperture. Quadrature: Gauss-Legendre on panels
 //! graded from the point (first width `t`, then doubling), the `1/R` part over
 //! the rectangle in closed form, so `K_*` (smooth for `r, x > 0`) is the only
 //! sampled term and its cancellation of the divergent `Int 1/R` is what is
@@ -53,8 +56,9 @@ use wedgecontact_kernel::quadrature::gauss_legendre;
 use wedgecontact_kernel::wedge::{Face, Wedge, WedgeOptions};
 use wedgecontact_kernel::Par;
 
-/// Gauss-Legendre nodes per panel (4 under-resolved the doubling panels: 1e-4
-/// at `alpha = 0.2`, `nu = 1/2`; 6 and 8 agree to 2e-9).
+/// Gauss-Legendre nodes per panel (4 under-resolve the doubling panels: off
+/// by 5e-5 at `alpha = 0.2`, `nu = 1/2`, box `256 t`; 6 and 8 agreed to 2e-9
+/// on the finer panels of a first layout).
 const NODES: usize = 6;
 
 /// Panels from `c` towards `end`: first width `t`, then each as wide as its distance from `c`.
