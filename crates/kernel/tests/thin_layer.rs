@@ -201,9 +201,9 @@ fn compressible_layer_meets_the_plane_strain_wedge_at_nu_zero() {
 #[test]
 #[ignore]
 fn computed_ratio_tends_to_the_layer_constant_like_alpha_squared() {
-    // Measured M0 / alpha - c: 0.0814 (alpha 0.2), 0.0198 (0.1), ratio 4.12;
-    // M0 / m - 1: 1.5e-4, 1.5e-5 (box 16 t). The closed form predicts
-    // c (1 / (1 - nu) - 2/3) alpha^2 (1 + O(alpha^2)): 0.0782, 0.0195.
+    // Measured M0 / alpha - c: 0.0818 (alpha 0.2), 0.0198 (0.1), ratio 4.13;
+    // M0 / m - 1: 1.5e-4, 1.5e-5 (box 16 t). The closed form gives 0.0813,
+    // 0.0197 (its leading term c (1 / (1 - nu) - 2/3) alpha^2: 0.0782, 0.0195).
     let nu = 0.3;
     let gap = |alpha: f64| moment(&wedge(alpha, nu), 0.02, 16.0) / alpha - c_layer(nu);
     let (g2, g1) = (gap(0.2), gap(0.1));
