@@ -212,3 +212,53 @@ fn computed_ratio_tends_to_the_layer_constant_like_alpha_squared() {
     assert!((g2 / g1 - 4.0).abs() < 0.3, "{g2} {g1}");
     assert!((g1 / predicted(0.1) - 1.0).abs() < 0.01, "{g1}");
 }
+
+/// `Int K q dS` at `(1, 0)` (the `1/R` part as `q(1, 0) Int 1/R + Int (q - q(1, 0)) / R`) for the bump `q = exp(-((x-1)^2 + y^2) / b^2)`, box `k t`.
+fn bump(w: &Wedge, b: f64, k: f64) -> f64 {
+    let t = w.alpha();
+    let e = k * t;
+    let x_lo = 0.01;
+    let mut px = panels(1.0, t, x_lo);
+    px.extend(panels(1.0, t, 1.0 + e));
+    let (xs, wx) = nodes(&px);
+    let (zs, wz) = nodes(&panels(0.0, t, e));
+    let n = zs.len();
+    let r = vec![1.0; xs.len() * n];
+    let x: Vec<f64> = xs
+        .iter()
+        .flat_map(|&x| std::iter::repeat(x).take(n))
+        .collect();
+    let dz: Vec<f64> = (0..xs.len()).flat_map(|_| zs.iter().cloned()).collect();
+    let ksv = w.k_star_batch(&r, &x, &dz, Par::Rayon).unwrap();
+    let q = |p: usize| (-((x[p] - 1.0).powi(2) + dz[p] * dz[p]) / (b * b)).exp();
+    let s: f64 = (0..ksv.len())
+        .map(|p| {
+            let rr = ((x[p] - 1.0).powi(2) + dz[p] * dz[p]).sqrt();
+            wx[p / n] * wz[p % n] * (ksv[p] * q(p) + (q(p) - 1.0) / rr)
+        })
+        .sum();
+    2.0 * (s + inv_r_quadrant(1.0 - x_lo, e) + inv_r_quadrant(e, e))
+}
+
+#[test]
+fn incompressible_layer_under_a_bump_squeezes() {
+    // nu = 1/2: the uniaxial term vanishes; a bonded incompressible layer
+    // with a frictionless top squeezes like a film (flux t^3 / (3 G) grad p),
+    // w = -(t^3 / (3 G)) lap p; with p = 2 pi theta q*, theta = 2 G and
+    // lap q = -4 / b^2 at the centre of the bump: w / (t q) = (16 pi / 3) (t / b)^2,
+    // vanishing like alpha^2. Measured w / (t q) over that prediction:
+    // b = 0.5: 0.921 (alpha 0.05), 0.729 (0.1); b = 0.75: 0.997, 0.926 (box
+    // 64 t and 256 t agree to 1e-6). At b = 1 (the bump reaches the edge,
+    // q = e^-1 at x = 0) it is 1.029, 1.045: not explained here.
+    for b in [0.5, 0.75] {
+        let ratio = |alpha: f64| bump(&wedge(alpha, 0.5), b, 64.0) / alpha;
+        let (r1, r2) = (ratio(0.05), ratio(0.1));
+        let gap = |alpha: f64, r: f64| r / (16.0 * PI / 3.0 * (alpha / b).powi(2)) - 1.0;
+        let (g1, g2) = (gap(0.05, r1), gap(0.1, r2));
+        eprintln!(
+            "nu 0.5, bump {b}: w / (t q) = {r1:.4e}, {r2:.4e}; / squeeze - 1 = {g1:.3}, {g2:.3}"
+        );
+        assert!(r1 > 0.0 && r1 < 0.35 * r2, "faster than alpha: {r1} {r2}");
+        assert!(g1.abs() < 0.1 && g1.abs() < 0.5 * g2.abs(), "{g1} {g2}");
+    }
+}
