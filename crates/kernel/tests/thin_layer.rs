@@ -37,6 +37,8 @@
 //! (the taper of the layer). At `nu = 1/2` the state is hydrostatic
 //! (`sigma = -p I`, no strain) and `M0 = 0` at every aperture: the leading
 //! thin-layer term vanishes, exactly.
+//! The next order there is the bonded layer's squeeze film: under a bump of
+//! width `b`, `w / (t q*) -> (16 pi / 3) (t / b)^2` (derived at its test).
 //!
 //! The integral is local: `1/R + K_*` decays on the scale `t` near the point
 //! and like a power of `x` where the layer has grown thick (`x ~ 1/alpha`),
