@@ -26,7 +26,6 @@
 use rayon::prelude::*;
 use std::sync::Arc;
 use std::time::Instant;
-use wedgecontact_kernel::par::dot;
 use wedgecontact_kernel::wedge::{KStarTable, WedgeOptions};
 use wedgecontact_kernel::Par;
 
@@ -144,6 +143,33 @@ pub fn rect_integral(x1: f64, x2: f64, y1: f64, y2: f64) -> f64 {
         a + b
     };
     f(x2, y2) - f(x1, y2) - f(x2, y1) + f(x1, y1)
+}
+
+/// `(dot(t, a), dot(t, b))` in one pass over `t`, bit for bit
+/// [`wedgecontact_kernel::par::dot`]'s
+/// order (four lanes, then the tail): the products' hot loop reads each
+/// block once for the real and imaginary parts and has eight independent sums.
+#[inline]
+fn dot2(t: &[f64], a: &[f64], b: &[f64]) -> (f64, f64) {
+    let n = t.len();
+    debug_assert!(a.len() == n && b.len() == n);
+    let full = n - n % 4;
+    let (mut sa, mut sb) = ([0.0f64; 4], [0.0f64; 4]);
+    for ((x, y), z) in t[..full]
+        .chunks_exact(4)
+        .zip(a[..full].chunks_exact(4))
+        .zip(b[..full].chunks_exact(4))
+    {
+        for l in 0..4 {
+            sa[l] += x[l] * y[l];
+            sb[l] += x[l] * z[l];
+        }
+    }
+    let tail = |v: &[f64]| -> f64 { t[full..].iter().zip(&v[full..]).map(|(x, y)| x * y).sum() };
+    (
+        (sa[0] + sa[1]) + (sa[2] + sa[3]) + tail(a),
+        (sb[0] + sb[1]) + (sb[2] + sb[3]) + tail(b),
+    )
 }
 
 /// Run `f(index, chunk)` over `chunk`-sized pieces of `data`, serially or on rayon.
@@ -430,7 +456,8 @@ impl Operator {
                     Some(t) => {
                         let t = &t.hat[(i * ny + f) * nx..(i * ny + f + 1) * nx];
                         let s = f * nx..(f + 1) * nx;
-                        C64::new(dot(t, &sre[s.clone()]), dot(t, &sim[s]))
+                        let (re, im) = dot2(t, &sre[s.clone()], &sim[s]);
+                        C64::new(re, im)
                     }
                     None => C64::new(yr[f * 2 * nx + i], yr[f * 2 * nx + nx + i]),
                 };
@@ -459,7 +486,25 @@ impl Operator {
 mod tests {
     use super::*;
     use crate::error::SolverError;
+    use wedgecontact_kernel::par::dot;
     use wedgecontact_kernel::wedge::{Face, Wedge};
+
+    #[test]
+    fn fused_dot_is_dot_bit_for_bit() {
+        for n in [0, 1, 3, 4, 7, 97, 129] {
+            let v = |s: usize| -> Vec<f64> {
+                (0..n)
+                    .map(|i| (((i * s) % 13) as f64 - 6.0).exp() / 3.0)
+                    .collect()
+            };
+            let (t, a, b) = (v(5), v(7), v(11));
+            let (re, im) = dot2(&t, &a, &b);
+            assert_eq!(
+                (re.to_bits(), im.to_bits()),
+                (dot(&t, &a).to_bits(), dot(&t, &b).to_bits())
+            );
+        }
+    }
 
     #[test]
     fn unit_cell_self_influence_is_4_asinh_1() {

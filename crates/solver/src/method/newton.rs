@@ -39,6 +39,7 @@ pub fn run(prob: &Problem, ctl: &Control, params: &Params, q0: Option<&[f64]>) -
         let method = ActiveSet {
             prob,
             par: ctl.par,
+            tol: ctl.residual_tol,
             patience: params.active_set_patience,
             precond: params
                 .active_set_precond
@@ -172,18 +173,29 @@ impl Iteration for Coated<'_> {
 struct ActiveSet<'a> {
     prob: &'a Problem<'a>,
     par: Par,
+    /// The stopping residual: a state judged against it has a fresh `C q`.
+    tol: f64,
     patience: usize,
     /// Preconditioner of the CG on the contact set (`None`: plain PK).
     precond: Option<SqrtLaplacian>,
 }
 
-/// Pressure, `C q`, the conjugate direction and its memory.
+/// Pressure, `C q`, the conjugate direction and its memory, the residual.
 struct ActiveState {
     q: Vec<f64>,
     cq: Vec<f64>,
     t: Vec<f64>,
     g_old: f64,
     conjugate: bool,
+    r: f64,
+}
+
+impl ActiveSet<'_> {
+    /// `C q` afresh, and the residual.
+    fn fresh(&self, s: &mut ActiveState) {
+        s.cq = self.prob.op.mul(&s.q, self.par);
+        s.r = self.prob.residual(&s.q, &s.cq);
+    }
 }
 
 impl Iteration for ActiveSet<'_> {
@@ -198,18 +210,20 @@ impl Iteration for ActiveSet<'_> {
                 .collect(),
             None => vec![0.0; n],
         };
-        let cq = prob.op.mul(&q, self.par);
-        ActiveState {
+        let mut s = ActiveState {
             q,
-            cq,
+            cq: Vec::new(),
             t: vec![0.0; n],
             g_old: 1.0,
             conjugate: false,
-        }
+            r: f64::NAN,
+        };
+        self.fresh(&mut s);
+        s
     }
 
     fn residual(&self, s: &ActiveState) -> f64 {
-        self.prob.residual(&s.q, &s.cq)
+        s.r
     }
 
     fn step(&self, s: &mut ActiveState) -> bool {
@@ -225,7 +239,7 @@ impl Iteration for ActiveSet<'_> {
                 q[p] = (-u[p]).max(0.0) / c;
             }
             s.conjugate = false;
-            s.cq = prob.op.mul(q, self.par);
+            self.fresh(s);
             return true;
         }
         // z: the (preconditioned) gradient on the contact set
@@ -255,9 +269,13 @@ impl Iteration for ActiveSet<'_> {
             return false;
         }
         let tau = num / den;
+        // `unclipped`: q moved by exactly `-tau t`, so `C q` by `-tau C t`.
+        let mut unclipped = true;
         for p in 0..n {
             if q[p] > 0.0 {
-                q[p] = (q[p] - tau * t[p]).max(0.0);
+                let v = q[p] - tau * t[p];
+                unclipped &= v > 0.0;
+                q[p] = v.max(0.0);
             }
         }
         // Nodes with a closed gap and no pressure enter contact.
@@ -271,7 +289,19 @@ impl Iteration for ActiveSet<'_> {
                 s.conjugate = false;
             }
         }
-        s.cq = prob.op.mul(q, self.par);
+        if unclipped && s.conjugate {
+            // The contact set held: update `C q` without a matvec; a state
+            // that meets the tolerance is judged on a fresh one.
+            for (c, r) in s.cq.iter_mut().zip(&rt) {
+                *c -= tau * r;
+            }
+            s.r = prob.residual(&s.q, &s.cq);
+            if s.r <= self.tol {
+                self.fresh(s);
+            }
+        } else {
+            self.fresh(s);
+        }
         true
     }
 
