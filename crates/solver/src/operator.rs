@@ -172,6 +172,19 @@ fn dot2(t: &[f64], a: &[f64], b: &[f64]) -> (f64, f64) {
     )
 }
 
+/// The range `klo..khi` of `0..n` holding every `k` with `nonzero(k)`, widened
+/// so that [`dot2`] on it groups the products in the same lanes as on `0..n`:
+/// `klo` a multiple of 4, `khi` a multiple of 4 or `n` (empty: `0..0`).
+fn lanes(n: usize, nonzero: impl Fn(usize) -> bool) -> (usize, usize) {
+    let Some(first) = (0..n).find(|&k| nonzero(k)) else {
+        return (0, 0);
+    };
+    let last = (first..n).rev().find(|&k| nonzero(k)).unwrap_or(first);
+    let full = n - n % 4;
+    let hi = (last + 1).next_multiple_of(4);
+    (first - first % 4, if hi > full { n } else { hi })
+}
+
 /// Run `f(index, chunk)` over `chunk`-sized pieces of `data`, serially or on rayon.
 pub(crate) fn chunks<T, F>(par: Par, data: &mut [T], chunk: usize, f: F)
 where
@@ -449,13 +462,17 @@ impl Operator {
         });
         // Per line i: Y_f = sum_k hat T_f[i][k] Q_f[k] (or the C_R product
         // above), then back to y.
+        // Columns of q that vanish have zero spectra: the sums skip them in
+        // whole lanes of four ([`dot2`]), adding only exact zeros less.
+        let (klo, khi) = lanes(nx, |k| (0..ny).any(|j| q[j * nx + k] != 0.0));
         let mut lines = vec![0.0; nx * ny];
         chunks_fft(par, &self.fy, &mut lines, ny, |w, i, line| {
             for f in 0..ny {
                 w.spec[f] = match &self.kstar {
                     Some(t) => {
-                        let t = &t.hat[(i * ny + f) * nx..(i * ny + f + 1) * nx];
-                        let s = f * nx..(f + 1) * nx;
+                        let row = (i * ny + f) * nx;
+                        let t = &t.hat[row + klo..row + khi];
+                        let s = f * nx + klo..f * nx + khi;
                         let (re, im) = dot2(t, &sre[s.clone()], &sim[s]);
                         C64::new(re, im)
                     }
@@ -502,6 +519,31 @@ mod tests {
             assert_eq!(
                 (re.to_bits(), im.to_bits()),
                 (dot(&t, &a).to_bits(), dot(&t, &b).to_bits())
+            );
+        }
+    }
+
+    #[test]
+    fn skipped_zero_lanes_leave_the_sums_bit_for_bit() {
+        let n = 23;
+        let t: Vec<f64> = (0..n).map(|i| 1.0 / (1.0 + i as f64)).collect();
+        for (lo, hi) in [(0, 0), (5, 6), (4, 8), (9, 21), (21, 23), (0, 23)] {
+            let a: Vec<f64> = (0..n)
+                .map(|k| {
+                    if (lo..hi).contains(&k) {
+                        (k as f64).sin()
+                    } else {
+                        0.0
+                    }
+                })
+                .collect();
+            let (klo, khi) = lanes(n, |k| a[k] != 0.0);
+            assert!(klo % 4 == 0 && (khi % 4 == 0 || khi == n) && klo <= khi);
+            let (re, im) = dot2(&t[klo..khi], &a[klo..khi], &a[klo..khi]);
+            assert_eq!(
+                (re.to_bits(), im.to_bits()),
+                (dot(&t, &a).to_bits(), dot(&t, &a).to_bits()),
+                "{lo} {hi}"
             );
         }
     }
