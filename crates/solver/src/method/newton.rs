@@ -16,7 +16,9 @@
 //!   clamped Table 1 scene, 57 -> 16 iterations at `h = 1/64` and 74 -> 17 at
 //!   `h = 1/128`, nearly independent of `h`. A node entering contact then
 //!   starts at the local estimate `-u_p / c_pp` (the unpreconditioned step
-//!   length `tau` has other units).
+//!   length `tau` has other units). While the contact set holds, `C q` is
+//!   updated by `-tau C t` (one matvec per step, not two); a state is judged
+//!   converged only on a freshly computed `C q`.
 
 use wedgecontact_kernel::Par;
 
