@@ -26,7 +26,6 @@
 use rayon::prelude::*;
 use std::sync::Arc;
 use std::time::Instant;
-use wedgecontact_kernel::par::dot;
 use wedgecontact_kernel::wedge::{KStarTable, WedgeOptions};
 use wedgecontact_kernel::Par;
 
@@ -144,6 +143,46 @@ pub fn rect_integral(x1: f64, x2: f64, y1: f64, y2: f64) -> f64 {
         a + b
     };
     f(x2, y2) - f(x1, y2) - f(x2, y1) + f(x1, y1)
+}
+
+/// `(dot(t, a), dot(t, b))` in one pass over `t`, bit for bit
+/// [`wedgecontact_kernel::par::dot`]'s
+/// order (four lanes, then the tail): the products' hot loop reads each
+/// block once for the real and imaginary parts and has eight independent sums.
+#[inline]
+fn dot2(t: &[f64], a: &[f64], b: &[f64]) -> (f64, f64) {
+    let n = t.len();
+    debug_assert!(a.len() == n && b.len() == n);
+    let full = n - n % 4;
+    let (mut sa, mut sb) = ([0.0f64; 4], [0.0f64; 4]);
+    for ((x, y), z) in t[..full]
+        .chunks_exact(4)
+        .zip(a[..full].chunks_exact(4))
+        .zip(b[..full].chunks_exact(4))
+    {
+        for l in 0..4 {
+            sa[l] += x[l] * y[l];
+            sb[l] += x[l] * z[l];
+        }
+    }
+    let tail = |v: &[f64]| -> f64 { t[full..].iter().zip(&v[full..]).map(|(x, y)| x * y).sum() };
+    (
+        (sa[0] + sa[1]) + (sa[2] + sa[3]) + tail(a),
+        (sb[0] + sb[1]) + (sb[2] + sb[3]) + tail(b),
+    )
+}
+
+/// The range `klo..khi` of `0..n` holding every `k` with `nonzero(k)`, widened
+/// so that [`dot2`] on it groups the products in the same lanes as on `0..n`:
+/// `klo` a multiple of 4, `khi` a multiple of 4 or `n` (empty: `0..0`).
+fn lanes(n: usize, nonzero: impl Fn(usize) -> bool) -> (usize, usize) {
+    let Some(first) = (0..n).find(|&k| nonzero(k)) else {
+        return (0, 0);
+    };
+    let last = (first..n).rev().find(|&k| nonzero(k)).unwrap_or(first);
+    let full = n - n % 4;
+    let hi = (last + 1).next_multiple_of(4);
+    (first - first % 4, if hi > full { n } else { hi })
 }
 
 /// Run `f(index, chunk)` over `chunk`-sized pieces of `data`, serially or on rayon.
@@ -423,14 +462,19 @@ impl Operator {
         });
         // Per line i: Y_f = sum_k hat T_f[i][k] Q_f[k] (or the C_R product
         // above), then back to y.
+        // Columns of q that vanish have zero spectra: the sums skip them in
+        // whole lanes of four ([`dot2`]), adding only exact zeros less.
+        let (klo, khi) = lanes(nx, |k| (0..ny).any(|j| q[j * nx + k] != 0.0));
         let mut lines = vec![0.0; nx * ny];
         chunks_fft(par, &self.fy, &mut lines, ny, |w, i, line| {
             for f in 0..ny {
                 w.spec[f] = match &self.kstar {
                     Some(t) => {
-                        let t = &t.hat[(i * ny + f) * nx..(i * ny + f + 1) * nx];
-                        let s = f * nx..(f + 1) * nx;
-                        C64::new(dot(t, &sre[s.clone()]), dot(t, &sim[s]))
+                        let row = (i * ny + f) * nx;
+                        let t = &t.hat[row + klo..row + khi];
+                        let s = f * nx + klo..f * nx + khi;
+                        let (re, im) = dot2(t, &sre[s.clone()], &sim[s]);
+                        C64::new(re, im)
                     }
                     None => C64::new(yr[f * 2 * nx + i], yr[f * 2 * nx + nx + i]),
                 };
@@ -459,7 +503,50 @@ impl Operator {
 mod tests {
     use super::*;
     use crate::error::SolverError;
+    use wedgecontact_kernel::par::dot;
     use wedgecontact_kernel::wedge::{Face, Wedge};
+
+    #[test]
+    fn fused_dot_is_dot_bit_for_bit() {
+        for n in [0, 1, 3, 4, 7, 97, 129] {
+            let v = |s: usize| -> Vec<f64> {
+                (0..n)
+                    .map(|i| (((i * s) % 13) as f64 - 6.0).exp() / 3.0)
+                    .collect()
+            };
+            let (t, a, b) = (v(5), v(7), v(11));
+            let (re, im) = dot2(&t, &a, &b);
+            assert_eq!(
+                (re.to_bits(), im.to_bits()),
+                (dot(&t, &a).to_bits(), dot(&t, &b).to_bits())
+            );
+        }
+    }
+
+    #[test]
+    fn skipped_zero_lanes_leave_the_sums_bit_for_bit() {
+        let n = 23;
+        let t: Vec<f64> = (0..n).map(|i| 1.0 / (1.0 + i as f64)).collect();
+        for (lo, hi) in [(0, 0), (5, 6), (4, 8), (9, 21), (21, 23), (0, 23)] {
+            let a: Vec<f64> = (0..n)
+                .map(|k| {
+                    if (lo..hi).contains(&k) {
+                        (k as f64).sin()
+                    } else {
+                        0.0
+                    }
+                })
+                .collect();
+            let (klo, khi) = lanes(n, |k| a[k] != 0.0);
+            assert!(klo % 4 == 0 && (khi % 4 == 0 || khi == n) && klo <= khi);
+            let (re, im) = dot2(&t[klo..khi], &a[klo..khi], &a[klo..khi]);
+            assert_eq!(
+                (re.to_bits(), im.to_bits()),
+                (dot(&t, &a).to_bits(), dot(&t, &a).to_bits()),
+                "{lo} {hi}"
+            );
+        }
+    }
 
     #[test]
     fn unit_cell_self_influence_is_4_asinh_1() {
