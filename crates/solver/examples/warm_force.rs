@@ -1,8 +1,8 @@
 //! Force control against displacement control on the same grid:
-//! `cargo run --release -p wedgecontact-solver --example warm_force [1/h ...]`.
+//! `cargo run --release -p wedgecontact-solver --example warm_force [auto] [1/h ...]`.
 //!
 //! Half-space Hertz (`lam = inf`, `A = 0`, `a0 = b0 = 0.3`) on the paper's
-//! rectangle at fixed `h` (which also solves `2 h`, `4 h`): first at
+//! rectangle (`auto`: the automatic one) at fixed `h` (which also solves `2 h`, `4 h`): first at
 //! `delta = 0.05`, then under force control at the force found. Prints the
 //! inner iterations, inner solves and median wall time of five runs of each.
 use std::time::Instant;
@@ -23,8 +23,15 @@ fn timed(scene: &Scene, opts: &SolveOptions) -> (Solution, f64) {
 }
 
 fn main() {
-    let inv: Vec<f64> = std::env::args()
-        .skip(1)
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let domain = if args.iter().any(|a| a == "auto") {
+        Domain::Auto
+    } else {
+        Domain::Fixed
+    };
+    let inv: Vec<f64> = args
+        .iter()
+        .filter(|a| *a != "auto")
         .map(|a| a.parse().expect("1/h"))
         .collect();
     let inv = if inv.is_empty() { vec![64.0] } else { inv };
@@ -40,7 +47,7 @@ fn main() {
     for n in inv {
         let opts = SolveOptions {
             h: Some(1.0 / n),
-            domain: Domain::Fixed,
+            domain,
             ..Default::default()
         };
         let (d, td) = timed(&scene, &opts);
