@@ -157,13 +157,8 @@ impl Inner<'_> {
         })
     }
 
-    /// `delta` with `P(delta) = force` at fixed `gamma`: secant on
-    /// `phi = P^(2/3) - force^(2/3)`, nearly linear in `delta` (Hertz:
-    /// `P ~ (delta - dc)^(3/2)`), kept inside the bracket once one is known
-    /// (Illinois regula falsi when the secant leaves it). Each inner solve
-    /// starts from the pressure extrapolated linearly in `delta` from the last
-    /// two (on a fixed contact set `q` is affine in `delta`), so near the root
-    /// it needs few iterations.
+    /// `delta` with `P(delta) = force` at fixed `gamma`: regula falsi
+    /// (Illinois) on `P^(2/3) - force^(2/3)`, nearly linear in `delta` (Hertz).
     fn delta_for_force(
         &mut self,
         force: f64,
@@ -176,79 +171,52 @@ impl Inner<'_> {
         // Contact starts at delta = dc: below it P = 0 exactly.
         let g0 = self.gap(0.0, gamma);
         let dc = -self.problem(&g0).g_max();
-        // Brackets (delta, phi) with phi < 0 and phi > 0.
-        let mut lo: (f64, f64) = (dc, phi(0.0));
-        let mut hi: Option<(f64, f64)> = None;
-        // Illinois: which end moved last (-1 lo, 1 hi).
-        let mut side = 0;
-        // The last two points (delta, phi, q), newest last.
-        let mut prev: Option<(f64, f64, Vec<f64>)> = None;
-        let mut last: Option<(f64, f64, Vec<f64>)> = None;
-        let mut d = dc + guess.map_or(0.05, |d| (d - dc).max(1e-6));
-        for _ in 0..MAX_OUTER {
-            let warm = match (&prev, &last) {
-                (Some((da, _, qa)), Some((db, _, qb))) if db != da => {
-                    let t = (d - db) / (db - da);
-                    Some(
-                        qa.iter()
-                            .zip(qb)
-                            .map(|(a, b)| (b + t * (b - a)).max(0.0))
-                            .collect(),
-                    )
-                }
-                (_, Some((db, _, qb))) => {
-                    let s = ((d - dc) / (db - dc)).max(0.0).sqrt();
-                    Some(qb.iter().map(|b| s * b).collect())
-                }
-                _ => q0.map(<[f64]>::to_vec),
-            };
+        let (mut lo, mut flo) = (dc, phi(0.0));
+        let mut step = guess.map_or(0.05, |d| (d - dc).max(1e-6));
+        let mut warm = q0.map(|q| q.to_vec());
+        let (mut hi, mut fhi, mut best);
+        let mut tries = 0;
+        loop {
+            let d = dc + step;
             let e = self.eval(d, gamma, warm.as_deref())?;
-            let f = phi(e.force);
             if done(e.force) {
                 return Ok((d, e));
             }
+            let f = phi(e.force);
+            warm = Some(e.q.clone());
+            if f > 0.0 {
+                (hi, fhi, best) = (d, f, e);
+                break;
+            }
+            (lo, flo) = (d, f);
+            step *= 2.0;
+            tries += 1;
+            if tries > 60 {
+                return Err(self.outer_failure("delta", tries));
+            }
+        }
+        let mut side = 0;
+        for _ in 0..MAX_OUTER {
+            let d = lo - flo * (hi - lo) / (fhi - flo);
+            let e = self.eval(d, gamma, Some(&best.q))?;
+            let f = phi(e.force);
+            if done(e.force) || hi - lo <= 1e-15 * hi.abs().max(lo.abs()) {
+                return Ok((d, e));
+            }
             if f < 0.0 {
+                (lo, flo) = (d, f);
                 if side == -1 {
-                    if let Some(h) = hi.as_mut() {
-                        h.1 *= 0.5;
-                    }
+                    fhi *= 0.5;
                 }
-                (lo, side) = ((d, f), -1);
+                side = -1;
             } else {
+                (hi, fhi) = (d, f);
                 if side == 1 {
-                    lo.1 *= 0.5;
+                    flo *= 0.5;
                 }
-                (hi, side) = (Some((d, f)), 1);
+                side = 1;
             }
-            if let Some((dh, _)) = hi {
-                if dh - lo.0 <= 1e-15 * dh.abs().max(lo.0.abs()) {
-                    return Ok((d, e));
-                }
-            }
-            prev = last.take();
-            last = Some((d, f, e.q));
-            let secant = match (&prev, &last) {
-                (Some((da, fa, _)), Some((db, fb, _))) if fb != fa => {
-                    db - fb * (db - da) / (fb - fa)
-                }
-                // One point in contact: the Hertz scaling from dc.
-                (_, Some((db, fb, _))) if e.force > 0.0 => {
-                    dc + (db - dc) * force.powf(2.0 / 3.0) / (fb + force.powf(2.0 / 3.0))
-                }
-                _ => f64::NAN,
-            };
-            d = match hi {
-                Some((dh, fh)) => {
-                    if secant.is_finite() && secant > lo.0 && secant < dh {
-                        secant
-                    } else {
-                        lo.0 - lo.1 * (dh - lo.0) / (fh - lo.1)
-                    }
-                }
-                // No upper end yet: the secant if it moves up, else double the step.
-                None if secant.is_finite() && secant > d => secant,
-                None => dc + 2.0 * (d - dc),
-            };
+            best = e;
         }
         Err(self.outer_failure("delta", MAX_OUTER))
     }
