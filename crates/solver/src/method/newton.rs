@@ -15,8 +15,12 @@
 //!   (`precond.rs`, spectrally close to `C^{-1}`): measured on the bare
 //!   clamped Table 1 scene, 57 -> 16 iterations at `h = 1/64` and 74 -> 17 at
 //!   `h = 1/128`, nearly independent of `h`. A node entering contact then
-//!   starts at the local estimate `-u_p / c_pp` (the unpreconditioned step
-//!   length `tau` has other units). While the contact set holds, `C q` is
+//!   starts at `-u_p / ||C||_inf`, the cold start's safe under-estimate (the
+//!   unpreconditioned step length `tau` has other units). The local estimate
+//!   `-u_p / c_pp` over-estimates by the number of neighbours entering with
+//!   it: from a warm start at a much smaller `delta` (force control's bracket
+//!   search) the contact set then oscillated, and at `h = 1/128` the method
+//!   stagnated (996 iterations; cold: 27). While the contact set holds, `C q` is
 //!   updated by `-tau C t` (one matvec per step, not two); a state is judged
 //!   converged only on a freshly computed `C q`.
 
@@ -286,7 +290,7 @@ impl Iteration for ActiveSet<'_> {
             if q[p] == 0.0 && u[p] < 0.0 {
                 q[p] = match self.precond {
                     None => -tau * u[p],
-                    Some(_) => -u[p] / prob.op.diag(p),
+                    Some(_) => -u[p] / prob.op.norm_inf(),
                 };
                 s.conjugate = false;
             }
