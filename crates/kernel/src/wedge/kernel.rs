@@ -9,7 +9,7 @@ use super::conical::ConicalPart;
 use super::face::{Face, Mode};
 use super::fredholm::PsiPart;
 use super::proxy;
-use super::sgrid::{bessel_rows, Rows, SGrid, S_BLOCK};
+use super::sgrid::{bessel_rows, order_budgets, Rows, SGrid, S_BLOCK};
 use crate::error::{check, KernelError, Result};
 use crate::par::dot;
 use crate::par::{fill, Par};
@@ -80,8 +80,9 @@ pub struct Wedge {
     log_s_map: bool,
 }
 
-/// `(radius, sum_min, dz_max)` bit patterns: they fix the Bessel rows exactly.
-type RowsKey = (u64, u64, u64);
+/// `(radius, sum_min, dz_max, rho_max)` bit patterns: they fix the Bessel rows
+/// exactly (`rho_max`, the largest radius of the grid, sets their budgets).
+type RowsKey = (u64, u64, u64, u64);
 
 /// At most this many cached radii (each ~2 * 64 * 400 doubles, ~0.4 MB).
 const ROWS_CACHE_MAX: usize = 256;
@@ -435,7 +436,9 @@ impl Wedge {
     /// rows are bit-identical to recomputed ones, so caching never changes a
     /// result.
     fn tables(&self, psi: &PsiPart, sg: &SGrid, radii: &[f64], par: Par) -> Vec<Arc<Rows>> {
-        let key = |r: f64| (r.to_bits(), sg.key().0, sg.key().1);
+        let rho_max = radii.iter().cloned().fold(0.0, f64::max);
+        let eps = order_budgets(psi, sg, rho_max, self.options.tol);
+        let key = |r: f64| (r.to_bits(), sg.key().0, sg.key().1, rho_max.to_bits());
         let cached: Vec<Option<Arc<Rows>>> = {
             let cache = self.rows_cache.lock().unwrap_or_else(|e| e.into_inner());
             radii.iter().map(|&r| cache.get(&key(r)).cloned()).collect()
@@ -444,7 +447,7 @@ impl Wedge {
             Some(rows) => rows.clone(),
             None => {
                 clean_upper_avx_state();
-                Arc::new(bessel_rows(psi, sg, radii[i]))
+                Arc::new(bessel_rows(psi, sg, radii[i], &eps))
             }
         };
         // Each row is a pure function of (psi, sg, radius): the threads only

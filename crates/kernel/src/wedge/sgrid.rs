@@ -187,25 +187,72 @@ impl Rows {
     }
 }
 
-/// Bessel table and its image under `Q` for one radius.
-pub(crate) fn bessel_rows(psi: &PsiPart, sg: &SGrid, rho: f64) -> Rows {
+/// Bound on `|K~_{iu}(x)|` at the grid's arguments: the envelope
+/// `sqrt(2 pi / u)` for `u >= 1`, `~ln(2/x) + 1 <= 40` for small `u` at
+/// `x >= 1e-16` (`K~_{iu} -> K_0`).
+const B_MAX: f64 = 64.0;
+
+/// Absolute error of [`kseries::Order::eval`] relative to `B_MAX`, per unit
+/// of the peak `e^{x^2 / (4u)}` of its terms (the cancellation it suffers).
+const SERIES_EPS: f64 = 1e-14;
+
+/// Largest `x^2 / (4u)` for the series past its default region (its terms,
+/// ~`e x^2 / (4u)` of them, stay cheaper than the general routine).
+const SERIES_PEAK_MAX: f64 = 24.0;
+
+/// Per-order error budgets `eps_i` for [`bessel_rows`]: an entry of a row
+/// known to be below `eps_i` in size may be left at 0, and an entry computed
+/// to `eps_i` is good enough.
+///
+/// Changing the rows of radius `rho` by `delta_i(s)` changes `K_*(rho, x, dz)`
+/// by at most `sum_i sum_k w_k |delta_i(s_k)| sum_j |Q_ij| B_MAX` (and the
+/// same for the rows of `x`, `Q` is symmetric). With `|delta_i| <= eps_i`,
+/// `sum_k w_k <= S` (the whole `s` range) and
+/// `eps_i = 0.01 tol / (4 n B_MAX S rho_max ||Q_i||_1)` the total is below
+/// `0.01 tol / (r + x)` for every pair with `r, x <= rho_max`. The weight
+/// `||Q_i||_1` falls like `e^{-b u_i}` (to 1e-25 at the top of a thin free
+/// wedge's Psi line), so most orders need far less than full precision.
+pub(crate) fn order_budgets(psi: &PsiPart, sg: &SGrid, rho_max: f64, tol: f64) -> Vec<f64> {
+    let n = psi.u.len();
+    let range: f64 = sg.w.iter().sum();
+    let scale = 0.01 * tol / (4.0 * n as f64 * B_MAX * range * rho_max);
+    (0..n)
+        .map(|i| {
+            let norm: f64 = psi.q[i * n..(i + 1) * n].iter().map(|v| v.abs()).sum();
+            scale / norm
+        })
+        .collect()
+}
+
+/// Bessel table and its image under `Q` for one radius, each entry to its
+/// order's budget `eps` ([`order_budgets`]).
+pub(crate) fn bessel_rows(psi: &PsiPart, sg: &SGrid, rho: f64, eps: &[f64]) -> Rows {
     let n = psi.u.len();
     let mut b = vec![0.0; n * sg.len()];
-    // Orders u >= U_MIN where `kseries::covers`: the series with its phase split off.
+    // Orders u >= U_MIN where `kseries::covers`: the series with its phase
+    // split off; beyond, up to the peak its budget allows (`peak`, in x^2/(4u)).
     let orders: Vec<Option<Order>> = psi
         .u
         .iter()
         .map(|&u| (u >= kseries::U_MIN).then(|| Order::new(u)))
         .collect();
+    let peak: Vec<f64> = eps
+        .iter()
+        .map(|&e| (e / (SERIES_EPS * B_MAX)).ln().min(SERIES_PEAK_MAX))
+        .collect();
+    // Past the turning point |K~_{iu}(x)| <= e^{-phi}, phi = sqrt(x^2 - u^2)
+    // - u acos(u / x): below eps_i (phi > cut_i) it is left at 0 (no Bessel
+    // call). An order whose budget exceeds B_MAX is left at 0 everywhere.
+    let cut: Vec<f64> = eps.iter().map(|&e| -(e.min(1.0)).ln()).collect();
     for k in 0..sg.len() {
         let x = sg.s[k] * rho;
         let ln_half_x = (0.5 * x).ln();
         for (i, (&u, o)) in psi.u.iter().zip(&orders).enumerate() {
-            // Past the turning point |K~_{iu}(x)| <= e^{-phi}, phi = sqrt(x^2 - u^2)
-            // - u acos(u / x): below e^{-60} it is left at 0 (no Bessel call).
             b[k * n + i] = match o {
+                _ if eps[i] >= B_MAX => 0.0,
                 Some(o) if kseries::covers(u, x) => o.eval(x, ln_half_x),
-                _ if x > u && (x * x - u * u).sqrt() - u * (u / x).acos() > 60.0 => 0.0,
+                Some(o) if x <= u && 0.25 * x * x <= peak[i] * u => o.eval(x, ln_half_x),
+                _ if x > u && (x * x - u * u).sqrt() - u * (u / x).acos() > cut[i] => 0.0,
                 _ => k_imag_scaled_unchecked(u, x),
             };
         }
