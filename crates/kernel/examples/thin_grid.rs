@@ -1,6 +1,7 @@
 //! Wall time of the Table 1 `K_*` grid (33 radii x 65 `dz`, nodes every 1/32
 //! on radii in [0.5, 1.5]) on a thin wedge, default tol:
-//! `cargo run --release -p wedgecontact-kernel --example thin_grid -- clamped 0.1`.
+//! `cargo run --release -p wedgecontact-kernel --example thin_grid -- clamped 0.1 [OUT]`
+//! (`OUT`: the values written there as little-endian f64, for comparisons).
 
 use std::time::Instant;
 use wedgecontact_kernel::wedge::{Face, Wedge};
@@ -26,4 +27,8 @@ fn main() {
         t2 - t1,
         g.get(0, 0, 0)
     );
+    if let Some(path) = args.get(3) {
+        let bytes: Vec<u8> = g.values.iter().flat_map(|v| v.to_le_bytes()).collect();
+        std::fs::write(path, bytes).unwrap();
+    }
 }

@@ -56,6 +56,7 @@ fn self_convergence_in_tol_on_thin_wedges() {
         let d = values(face, alpha, 1e-10, &POINTS);
         let f = values(face, alpha, 1e-12, &POINTS);
         let gap = scaled_gap(&d, &f, &POINTS);
+        eprintln!("self-convergence {face} alpha = {alpha}: {gap:.2e}");
         assert!(gap < 1e-9, "{face} alpha = {alpha}: {gap:e}");
     }
 }

@@ -9,7 +9,7 @@ use super::conical::ConicalPart;
 use super::face::{Face, Mode};
 use super::fredholm::PsiPart;
 use super::proxy;
-use super::sgrid::{bessel_rows, order_budgets, Rows, SGrid, S_BLOCK};
+use super::sgrid::{bessel_rows, order_budgets, table_plan, RowShared, Rows, SGrid, S_BLOCK};
 use crate::error::{check, KernelError, Result};
 use crate::par::dot;
 use crate::par::{fill, Par};
@@ -80,9 +80,10 @@ pub struct Wedge {
     log_s_map: bool,
 }
 
-/// `(radius, sum_min, dz_max, rho_max)` bit patterns: they fix the Bessel rows
-/// exactly (`rho_max`, the largest radius of the grid, sets their budgets).
-type RowsKey = (u64, u64, u64, u64);
+/// `(radius, sum_min, dz_max, rho_max, plan)` bit patterns: they fix the Bessel
+/// rows exactly (`rho_max`, the largest radius of the grid, sets their budgets;
+/// `plan`, the hash of the table plan, which orders are interpolated).
+type RowsKey = (u64, u64, u64, u64, u64);
 
 /// At most this many cached radii (each ~2 * 64 * 400 doubles, ~0.4 MB).
 const ROWS_CACHE_MAX: usize = 256;
@@ -259,7 +260,9 @@ impl Wedge {
         );
         let rows = self.tables(psi, &sg, &radii, par);
         let t2 = |i: usize| -> f64 {
-            let (a, b) = (&rows[pos(r[i])], &rows[pos(x[i])]);
+            // The pair in index order: G is symmetric, the grid computes each once.
+            let (p, q) = (pos(r[i]), pos(x[i]));
+            let (a, b) = (&rows[p.min(q)], &rows[p.max(q)]);
             sg.integrate(|k| a.dot_bq(b, k), dz[i])
         };
         let mut t2v = vec![0.0; r.len()];
@@ -398,10 +401,17 @@ impl Wedge {
         let mut acc = vec![0.0; np * m];
         for k0 in (0..ns).step_by(kb) {
             let len = kb.min(ns - k0);
+            // G(s; a, b) = G(s; b, a) (Q is symmetric): each pair once, a <= b.
             let node = |q: usize| -> Vec<f64> {
-                (0..np)
-                    .map(|p| rows[p / n].dot_bq(&rows[p % n], k0 + q))
-                    .collect()
+                let mut gk = vec![0.0; np];
+                for a in 0..n {
+                    for b in a..n {
+                        let v = rows[a].dot_bq(&rows[b], k0 + q);
+                        gk[a * n + b] = v;
+                        gk[b * n + a] = v;
+                    }
+                }
+                gk
             };
             let gks: Vec<Vec<f64>> = match par {
                 Par::Seq => (0..len).map(node).collect(),
@@ -438,19 +448,42 @@ impl Wedge {
     fn tables(&self, psi: &PsiPart, sg: &SGrid, radii: &[f64], par: Par) -> Vec<Arc<Rows>> {
         let rho_max = radii.iter().cloned().fold(0.0, f64::max);
         let eps = order_budgets(psi, sg, rho_max, self.options.tol);
-        let key = |r: f64| (r.to_bits(), sg.key().0, sg.key().1, rho_max.to_bits());
+        let plan = table_plan(psi, sg, radii, &eps);
+        let pk = plan.key();
+        let key = |r: f64| (r.to_bits(), sg.key().0, sg.key().1, rho_max.to_bits(), pk);
         let cached: Vec<Option<Arc<Rows>>> = {
             let cache = self.rows_cache.lock().unwrap_or_else(|e| e.into_inner());
             radii.iter().map(|&r| cache.get(&key(r)).cloned()).collect()
         };
-        let compute = |(i, c): (usize, &Option<Arc<Rows>>)| match c {
-            Some(rows) => rows.clone(),
-            None => {
-                clean_upper_avx_state();
-                Arc::new(bessel_rows(psi, sg, radii[i], &eps))
-            }
+        // Chebyshev tables in x of the orders the plan names, shared by the radii.
+        let n = psi.u.len();
+        let build = |i: usize| {
+            clean_upper_avx_state();
+            plan.build_one(psi, i)
         };
-        // Each row is a pure function of (psi, sg, radius): the threads only
+        let shared = if cached.iter().all(Option::is_some) {
+            None
+        } else {
+            let order_tables: Vec<_> = if plan.is_empty() {
+                vec![None; n]
+            } else {
+                match par {
+                    Par::Seq => (0..n).map(build).collect(),
+                    Par::Rayon => (0..n).into_par_iter().map(build).collect(),
+                }
+            };
+            let rho_min = radii.iter().cloned().fold(f64::INFINITY, f64::min);
+            Some(RowShared::new(psi, sg, rho_min, eps, order_tables))
+        };
+        let compute = |(i, c): (usize, &Option<Arc<Rows>>)| match (c, &shared) {
+            (Some(rows), _) => rows.clone(),
+            (None, Some(shared)) => {
+                clean_upper_avx_state();
+                Arc::new(bessel_rows(psi, sg, radii[i], shared))
+            }
+            (None, None) => unreachable!("shared parts exist when a row is missing"),
+        };
+        // Each row is a pure function of (psi, sg, radius, plan): the threads only
         // change who computes it, never its bits (see clean_upper_avx_state
         // for why two workers were once slower than one).
         let rows: Vec<Arc<Rows>> = match par {

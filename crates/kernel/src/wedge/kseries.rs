@@ -36,7 +36,7 @@ pub(crate) const U_MIN: f64 = 1.0;
 /// Largest argument handled here.
 pub(crate) const X_MAX: f64 = 1.0;
 
-/// True where [`Order::eval`] is used for `K~_{iu}(x)` (`u >= U_MIN`).
+/// True where [`Order::eval_with_phase`] is used for `K~_{iu}(x)` (`u >= U_MIN`).
 #[inline]
 pub(crate) fn covers(u: f64, x: f64) -> bool {
     x <= X_MAX || (x <= u && x * x <= 16.0 * u)
@@ -91,8 +91,15 @@ impl Order {
     }
 
     /// `K~_{iu}(x)` where [`covers`]`(u, x)` (and `u >= U_MIN`), `ln_half_x = ln(x / 2)`.
-    #[inline]
+    #[cfg(test)]
     pub(crate) fn eval(&self, x: f64, ln_half_x: f64) -> f64 {
+        self.eval_with_phase(x, (self.u * ln_half_x + self.phase).sin_cos())
+    }
+
+    /// `K~_{iu}(x)` (as `eval` in the tests) given `(sin, cos)` of its phase `u ln(x/2) + phi_u`
+    /// (see [`Order::phase`]: a grid shares the `ln s` part between radii).
+    #[inline]
+    pub(crate) fn eval_with_phase(&self, x: f64, (sn, cs): (f64, f64)) -> f64 {
         let w = 0.25 * x * x;
         // S = sum_k t_k, t_k = t_{k-1} w / (k (k + i u)).
         let (mut s_re, mut s_im) = (1.0f64, 0.0f64);
@@ -109,8 +116,12 @@ impl Order {
             s_im += t_im;
             k += 1.0;
         }
-        let (sn, cs) = (self.u * ln_half_x + self.phase).sin_cos();
         self.amp * (sn * s_re + cs * s_im)
+    }
+
+    /// `phi_u = pi - arg Gamma(1 + iu)`, the constant of the phase.
+    pub(crate) fn phase(&self) -> f64 {
+        self.phase
     }
 }
 

@@ -7,6 +7,7 @@ mod face;
 mod fredholm;
 mod kernel;
 mod kseries;
+mod ktable;
 mod outer;
 mod proxy;
 mod sgrid;

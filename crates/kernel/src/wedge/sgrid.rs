@@ -26,9 +26,22 @@
 //! With `s1 = gamma L / (dz_max d)`, `L = ln(1/tol) + 3`, and the step
 //! `h = 2 pi d / ((1 + gamma) L)`, the error stays `e^{-L}`; [`SGrid::new`]
 //! takes the `gamma` in [`GAMMAS`] that needs the fewest nodes.
+//!
+//! The Bessel rows `K~_{iu_i}(s_k rho)` ([`bessel_rows`]) are computed to a
+//! per-order budget `eps_i` ([`order_budgets`]: the row norms of `Q` bound
+//! what an error in order `i` can do to `K_*`), by region of `(u, x = s rho)`:
+//!
+//! | region | value |
+//! |---|---|
+//! | `eps_i >= B_MAX` (the order cannot reach the tolerance) | 0 |
+//! | `kseries::covers(u, x)` | the series of `kseries` |
+//! | `x <= u`, `x^2/(4u) <= min(ln(eps_i / (SERIES_EPS B_MAX)), 24)` | the same series (its cancellation fits the budget) |
+//! | `x > u`, `phi(u, x) > ln(1/eps_i)` (`|K~| <= e^{-phi}`) | 0 |
+//! | elsewhere | the order's Chebyshev table in `x` (`ktable`, when it saves Bessel calls) or `crate::bessel` |
 
 use super::fredholm::PsiPart;
 use super::kseries::{self, Order};
+use super::ktable::{self, OrderTable};
 use crate::bessel::k_imag_scaled_unchecked;
 use crate::par::dot;
 use faer::linalg::matmul::matmul;
@@ -192,7 +205,7 @@ impl Rows {
 /// `x >= 1e-16` (`K~_{iu} -> K_0`).
 const B_MAX: f64 = 64.0;
 
-/// Absolute error of [`kseries::Order::eval`] relative to `B_MAX`, per unit
+/// Absolute error of [`kseries::Order::eval_with_phase`] relative to `B_MAX`, per unit
 /// of the peak `e^{x^2 / (4u)}` of its terms (the cancellation it suffers).
 const SERIES_EPS: f64 = 1e-14;
 
@@ -224,10 +237,181 @@ pub(crate) fn order_budgets(psi: &PsiPart, sg: &SGrid, rho_max: f64, tol: f64) -
         .collect()
 }
 
+/// Largest `x^2 / (4u)` of the series for an order with budget `eps`.
+fn series_peak(eps: f64) -> f64 {
+    (eps / (SERIES_EPS * B_MAX)).ln().min(SERIES_PEAK_MAX)
+}
+
+/// `phi` beyond which an order with budget `eps` is left at 0.
+fn zero_cut(eps: f64) -> f64 {
+    -(eps.min(1.0)).ln()
+}
+
+/// `phi(u, x) = sqrt(x^2 - u^2) - u acos(u / x)` for `x > u`: `|K~_{iu}(x)| <= e^{-phi}`.
+fn phi(u: f64, x: f64) -> f64 {
+    (x * x - u * u).sqrt() - u * (u / x).acos()
+}
+
+/// Interpolation tolerance of the tables: the budget, but never below the
+/// accuracy of the Bessel routine itself (~1e-14 of the envelope), which a
+/// tighter tail test would only measure.
+const TABLE_TOL_MIN: f64 = 1e-14;
+
+/// For each order, `(x_lo, x_hi, tail_tol)` of a Chebyshev table of
+/// `K~_{iu}` over its general region (past the series, before the zero
+/// cut-off) when that costs fewer Bessel calls than the rows of `radii` would
+/// make directly (`None` otherwise); build them with [`TablePlan::build_one`].
+pub(crate) fn table_plan(psi: &PsiPart, sg: &SGrid, radii: &[f64], eps: &[f64]) -> TablePlan {
+    let s_last = sg.s.last().copied().unwrap_or(0.0);
+    let rho_max = radii.iter().cloned().fold(0.0, f64::max);
+    let count = |lo: f64, hi: f64| -> usize {
+        radii
+            .iter()
+            .map(|&rho| {
+                let a = sg.s.partition_point(|&s| s * rho <= lo);
+                let b = sg.s.partition_point(|&s| s * rho <= hi);
+                b - a
+            })
+            .sum()
+    };
+    psi.u
+        .iter()
+        .zip(eps)
+        .map(|(&u, &e)| {
+            if e >= B_MAX {
+                return None;
+            }
+            let x_lo = if u >= kseries::U_MIN {
+                let top = 2.0 * (series_peak(e).max(4.0) * u).sqrt();
+                kseries::X_MAX.max(u.min(top))
+            } else {
+                kseries::X_MAX
+            };
+            // First x past u with phi > cut (phi grows with x there).
+            let cut = zero_cut(e);
+            let (mut a, mut b) = (u, u + cut + 2.0);
+            while phi(u, b) <= cut {
+                b = u + 2.0 * (b - u);
+            }
+            for _ in 0..60 {
+                let m = 0.5 * (a + b);
+                if phi(u, m) > cut {
+                    b = m;
+                } else {
+                    a = m;
+                }
+            }
+            let x_hi = b.min(s_last * rho_max);
+            if x_hi <= x_lo {
+                return None;
+            }
+            let panels = ((x_hi / ktable::H).floor() - (x_lo / ktable::H).floor() + 1.0).max(1.0);
+            let calls = panels * ktable::H * ktable::CALLS_PER_UNIT;
+            let direct = count(x_lo, x_hi) as f64;
+            (direct > 2.0 * calls).then_some((x_lo, x_hi, (0.1 * e).max(TABLE_TOL_MIN)))
+        })
+        .collect::<Vec<_>>()
+        .into()
+}
+
+/// Which orders get a table, over which range (see [`table_plan`]).
+#[derive(Debug, Clone)]
+pub(crate) struct TablePlan(Vec<Option<(f64, f64, f64)>>);
+
+impl From<Vec<Option<(f64, f64, f64)>>> for TablePlan {
+    fn from(v: Vec<Option<(f64, f64, f64)>>) -> Self {
+        TablePlan(v)
+    }
+}
+
+impl TablePlan {
+    /// A hash of the plan's bits (FNV-1a): with the row key it fixes the rows.
+    pub(crate) fn key(&self) -> u64 {
+        let mut h = 0xcbf2_9ce4_8422_2325u64;
+        for (i, p) in self.0.iter().enumerate() {
+            let (a, b, c) = p.unwrap_or((-1.0, -1.0, -1.0));
+            for v in [i as u64, a.to_bits(), b.to_bits(), c.to_bits()] {
+                h = (h ^ v).wrapping_mul(0x0100_0000_01b3);
+            }
+        }
+        h
+    }
+
+    /// True when no order gets a table.
+    pub(crate) fn is_empty(&self) -> bool {
+        self.0.iter().all(Option::is_none)
+    }
+
+    /// The table of order `i` (`None` if the plan has none): a pure function
+    /// of the plan, so the caller may build the orders on any thread.
+    pub(crate) fn build_one(&self, psi: &PsiPart, i: usize) -> Option<OrderTable> {
+        self.0[i].map(|(lo, hi, tol)| OrderTable::new(psi.u[i], lo, hi, tol))
+    }
+}
+
+/// What the rows of every radius of a grid share: the orders' budgets, their
+/// Chebyshev tables and the `ln s` part of the series phases.
+#[derive(Debug)]
+pub(crate) struct RowShared {
+    eps: Vec<f64>,
+    tables: Vec<Option<OrderTable>>,
+    /// `(sin, cos)(u_i ln(s_k / 2) + phi_i)` at `k * n + i`, for `k < k_phase`.
+    phase: Vec<(f64, f64)>,
+    k_phase: usize,
+}
+
+impl RowShared {
+    /// For rows of radii down to `rho_min` (`tables` from [`TablePlan::build_one`]).
+    pub(crate) fn new(
+        psi: &PsiPart,
+        sg: &SGrid,
+        rho_min: f64,
+        eps: Vec<f64>,
+        tables: Vec<Option<OrderTable>>,
+    ) -> Self {
+        // The series reaches x = 2 sqrt(peak u) at most (peak >= 4), or X_MAX.
+        let top = psi
+            .u
+            .iter()
+            .zip(&eps)
+            .map(|(&u, &e)| 2.0 * (series_peak(e).max(4.0) * u).sqrt())
+            .fold(kseries::X_MAX, f64::max);
+        let k_phase = sg.s.partition_point(|&s| s * rho_min <= top);
+        let consts: Vec<f64> = psi
+            .u
+            .iter()
+            .map(|&u| {
+                if u >= kseries::U_MIN {
+                    Order::new(u).phase()
+                } else {
+                    0.0
+                }
+            })
+            .collect();
+        let phase = (0..k_phase)
+            .flat_map(|k| {
+                let l = (0.5 * sg.s[k]).ln();
+                psi.u
+                    .iter()
+                    .zip(&consts)
+                    .map(move |(&u, &c)| (u * l + c).sin_cos())
+            })
+            .collect();
+        RowShared {
+            eps,
+            tables,
+            phase,
+            k_phase,
+        }
+    }
+}
+
 /// Bessel table and its image under `Q` for one radius, each entry to its
-/// order's budget `eps` ([`order_budgets`]).
-pub(crate) fn bessel_rows(psi: &PsiPart, sg: &SGrid, rho: f64, eps: &[f64]) -> Rows {
+/// order's budget ([`order_budgets`]); where an order has a Chebyshev table
+/// ([`table_plan`]) its general region is read from it.
+pub(crate) fn bessel_rows(psi: &PsiPart, sg: &SGrid, rho: f64, shared: &RowShared) -> Rows {
     let n = psi.u.len();
+    let (eps, tables) = (&shared.eps, &shared.tables);
     let mut b = vec![0.0; n * sg.len()];
     // Orders u >= U_MIN where `kseries::covers`: the series with its phase
     // split off; beyond, up to the peak its budget allows (`peak`, in x^2/(4u)).
@@ -236,24 +420,36 @@ pub(crate) fn bessel_rows(psi: &PsiPart, sg: &SGrid, rho: f64, eps: &[f64]) -> R
         .iter()
         .map(|&u| (u >= kseries::U_MIN).then(|| Order::new(u)))
         .collect();
-    let peak: Vec<f64> = eps
-        .iter()
-        .map(|&e| (e / (SERIES_EPS * B_MAX)).ln().min(SERIES_PEAK_MAX))
-        .collect();
-    // Past the turning point |K~_{iu}(x)| <= e^{-phi}, phi = sqrt(x^2 - u^2)
-    // - u acos(u / x): below eps_i (phi > cut_i) it is left at 0 (no Bessel
-    // call). An order whose budget exceeds B_MAX is left at 0 everywhere.
-    let cut: Vec<f64> = eps.iter().map(|&e| -(e.min(1.0)).ln()).collect();
+    let peak: Vec<f64> = eps.iter().map(|&e| series_peak(e)).collect();
+    // Past the turning point |K~_{iu}(x)| <= e^{-phi}: below eps_i (phi >
+    // cut_i) it is left at 0 (no Bessel call). An order whose budget exceeds
+    // B_MAX is left at 0 everywhere.
+    let cut: Vec<f64> = eps.iter().map(|&e| zero_cut(e)).collect();
+    // The series phase u ln(s rho / 2) + phi_u: the shared (sin, cos) at s_k
+    // turned by u ln(rho) (one sin_cos per order, not per entry).
+    let ln_rho = rho.ln();
+    let turn: Vec<(f64, f64)> = psi.u.iter().map(|&u| (u * ln_rho).sin_cos()).collect();
     for k in 0..sg.len() {
         let x = sg.s[k] * rho;
-        let ln_half_x = (0.5 * x).ln();
+        let phase = |i: usize| -> (f64, f64) {
+            if k < shared.k_phase {
+                let ((sa, ca), (sb, cb)) = (shared.phase[k * n + i], turn[i]);
+                (sa * cb + ca * sb, ca * cb - sa * sb)
+            } else {
+                let o = orders[i].as_ref().expect("series orders have u >= U_MIN");
+                (psi.u[i] * (0.5 * x).ln() + o.phase()).sin_cos()
+            }
+        };
         for (i, (&u, o)) in psi.u.iter().zip(&orders).enumerate() {
             b[k * n + i] = match o {
                 _ if eps[i] >= B_MAX => 0.0,
-                Some(o) if kseries::covers(u, x) => o.eval(x, ln_half_x),
-                Some(o) if x <= u && 0.25 * x * x <= peak[i] * u => o.eval(x, ln_half_x),
-                _ if x > u && (x * x - u * u).sqrt() - u * (u / x).acos() > cut[i] => 0.0,
-                _ => k_imag_scaled_unchecked(u, x),
+                Some(o) if kseries::covers(u, x) => o.eval_with_phase(x, phase(i)),
+                Some(o) if x <= u && 0.25 * x * x <= peak[i] * u => o.eval_with_phase(x, phase(i)),
+                _ if x > u && phi(u, x) > cut[i] => 0.0,
+                _ => match &tables[i] {
+                    Some(t) => t.eval(x),
+                    None => k_imag_scaled_unchecked(u, x),
+                },
             };
         }
     }
@@ -308,6 +504,26 @@ mod tests {
                 assert!(e < tol, "{} nodes, a = {a}, dz = {dz}: {e:e}", sg.len());
             }
         }
+    }
+
+    #[test]
+    fn series_past_its_default_region_meets_its_error_claim() {
+        // Below the turning point with x^2/(4u) up to SERIES_PEAK_MAX the
+        // series loses ~e^{x^2/(4u)} of its precision: bessel_rows uses it
+        // only where SERIES_EPS B_MAX e^{x^2/(4u)} is within the budget.
+        let mut worst = 0.0f64;
+        for u in [20.0, 45.5, 80.0, 124.3] {
+            let o = Order::new(u);
+            let top = u.min(2.0 * (SERIES_PEAK_MAX * u).sqrt());
+            for i in 0..200 {
+                let x = 4.0 * u.sqrt() + (top - 4.0 * u.sqrt()) * i as f64 / 199.0;
+                let a = o.eval(x, (0.5 * x).ln());
+                let b = k_imag_scaled_unchecked(u, x);
+                let claim = SERIES_EPS * B_MAX * (0.25 * x * x / u).exp();
+                worst = worst.max((a - b).abs() / claim);
+            }
+        }
+        assert!(worst < 1.0, "worst {worst:e} of the claimed error");
     }
 
     #[test]
