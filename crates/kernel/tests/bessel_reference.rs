@@ -7,7 +7,10 @@
 //! smallest normal double only matters where `Ks` itself underflows
 //! (`x >~ nu + 708`).
 
-use wedgecontact_kernel::bessel::{k_imag, k_imag_scaled, k_imag_scaled_unchecked, NU_MAX, X_MAX};
+use std::collections::BTreeMap;
+use wedgecontact_kernel::bessel::{
+    k_imag, k_imag_scaled, k_imag_scaled_unchecked, region, Region, NU_MAX, X_MAX,
+};
 
 /// Target on the whole domain `nu <= NU_MAX`, `0 < x <= X_MAX`.
 const TARGET: f64 = 5e-14;
@@ -78,10 +81,14 @@ fn matches_arb_reference() {
     let mut worst_hot = (0.0, 0.0, 0.0);
     let mut worst_all = (0.0, 0.0, 0.0);
     let mut bad = Vec::new();
+    // Per method: points, max error, sum of squared errors.
+    let mut by_region: BTreeMap<Region, (usize, f64, f64)> = BTreeMap::new();
     for r in rows() {
         let got = k_imag_scaled_unchecked(r.nu, r.x);
         let e = metric(r.nu, r.x, got, r.ks);
         let e = if e.is_nan() { f64::INFINITY } else { e };
+        let g = by_region.entry(region(r.nu, r.x)).or_insert((0, 0.0, 0.0));
+        *g = (g.0 + 1, g.1.max(e), g.2 + e * e);
         if r.nu <= 60.0 && r.x <= 60.0 && e > worst_hot.0 {
             worst_hot = (e, r.nu, r.x);
         }
@@ -100,6 +107,13 @@ fn matches_arb_reference() {
         "max error overall:        {:.3e} at nu = {}, x = {}",
         worst_all.0, worst_all.1, worst_all.2
     );
+    for (reg, (n, max, sq)) in &by_region {
+        let rms = (sq / *n as f64).sqrt();
+        println!(
+            "{:>7}: {n:4} points, max error {max:.3e}, rms {rms:.3e}",
+            format!("{reg:?}")
+        );
+    }
     for b in &bad {
         println!(
             "FAIL nu={} x={} got={:e} want={:e} err={:.3e}",

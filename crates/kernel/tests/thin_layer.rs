@@ -111,10 +111,7 @@ fn moments(w: &Wedge, x_lo: f64, ks: &[f64]) -> Vec<f64> {
     let (zs, wz) = nodes(&panels(0.0, t, e));
     let n = zs.len();
     let r = vec![1.0; xs.len() * n];
-    let x: Vec<f64> = xs
-        .iter()
-        .flat_map(|&x| std::iter::repeat(x).take(n))
-        .collect();
+    let x: Vec<f64> = xs.iter().flat_map(|&x| std::iter::repeat_n(x, n)).collect();
     let dz: Vec<f64> = (0..xs.len()).flat_map(|_| zs.iter().cloned()).collect();
     let ks_values = w.k_star_batch(&r, &x, &dz, Par::Rayon).unwrap();
     ks.iter()
@@ -226,10 +223,7 @@ fn bump(w: &Wedge, b: f64, k: f64) -> f64 {
     let (zs, wz) = nodes(&panels(0.0, t, e));
     let n = zs.len();
     let r = vec![1.0; xs.len() * n];
-    let x: Vec<f64> = xs
-        .iter()
-        .flat_map(|&x| std::iter::repeat(x).take(n))
-        .collect();
+    let x: Vec<f64> = xs.iter().flat_map(|&x| std::iter::repeat_n(x, n)).collect();
     let dz: Vec<f64> = (0..xs.len()).flat_map(|_| zs.iter().cloned()).collect();
     let ksv = w.k_star_batch(&r, &x, &dz, Par::Rayon).unwrap();
     let q = |p: usize| (-((x[p] - 1.0).powi(2) + dz[p] * dz[p]) / (b * b)).exp();

@@ -34,6 +34,7 @@
 //! derived here.
 
 use super::dd::{sincos_dd, Dd};
+use super::vmath;
 
 /// Minimal `eps` is `EPS_SCALE * nu^{-1/3}` (Airy scale).
 pub(crate) const EPS_SCALE: f64 = 1.0;
@@ -99,11 +100,100 @@ pub(crate) fn ks_line(nu: f64, x: f64, eps: f64) -> f64 {
     let h = 2.0 * std::f64::consts::PI * d / (39.0 + g);
     let s_max = (1.0 + (40.0 + e0.max(0.0)) / p).acosh();
     let n = (s_max / h).ceil() as usize;
+    // Nodes 1..=k_small have s < 1 (series for ch - 1, sh - s).
+    let mut k_small = ((1.0 / h) as usize).min(n);
+    while k_small > 0 && k_small as f64 * h >= 1.0 {
+        k_small -= 1;
+    }
+    while k_small < n && (k_small + 1) as f64 * h < 1.0 {
+        k_small += 1;
+    }
+    let phase_max = a.abs() * s_max + q.abs() * s_max.sinh();
+    let sum = if phase_max <= vmath::COS_MAX {
+        0.5 + node_sum(k_small, n, h, p, q, a)
+    } else {
+        nodes_libm(n, h, p, q, a)
+    };
+    e0.exp() * (1.0 + big_e.lo) * h * sum
+}
+
+vmath::simd_fn! {
+    /// Nodes `1..=n` of the sum (`1..=k_small` with `s < 1`), vectorised.
+    fn node_sum(k_small: usize, n: usize, h: f64, p: f64, q: f64, a: f64) -> f64 {
+        nodes::<true>(1, k_small, h, p, q, a) + nodes::<false>(k_small + 1, n, h, p, q, a)
+    }
+}
+
+/// Lanes of the node loop (independent partial sums, so the loop vectorises;
+/// the result does not depend on the machine's vector width).
+const LANES: usize = 8;
+
+/// `sum_{k=k0..=k1} e^{-p (ch s - 1)} cos(a s - q (sh s - s))`, `s = k h`,
+/// with the branch-free [`vmath`] functions; `SMALL`: all `s < 1`
+/// (series for `ch s - 1`, `sh s - s`), else all `s >= 1`.
+#[inline(always)]
+fn nodes<const SMALL: bool>(k0: usize, k1: usize, h: f64, p: f64, q: f64, a: f64) -> f64 {
+    let mut acc = [0.0; LANES];
+    let mut k = k0;
+    while k <= k1 {
+        let mut v = [0.0; LANES];
+        for (j, vj) in v.iter_mut().enumerate() {
+            let kj = k + j;
+            let s = kj as f64 * h;
+            let (c, sh) = if SMALL {
+                let t = s * s;
+                let horner = |coef: &[f64]| coef.iter().rev().fold(0.0, |acc, &c| c + t * acc);
+                (t * horner(&CM1), s * t * horner(&SHM))
+            } else {
+                let e = vmath::exp(s);
+                let ei = 1.0 / e;
+                (0.5 * (e + ei) - 1.0, 0.5 * (e - ei) - s)
+            };
+            let f = vmath::exp(-p * c) * vmath::cos(a * s - q * sh);
+            *vj = if kj <= k1 { f } else { 0.0 };
+        }
+        for (aj, vj) in acc.iter_mut().zip(v) {
+            *aj += vj;
+        }
+        k += LANES;
+    }
+    acc.iter().sum()
+}
+
+/// The node sum with libm `exp`/`cos`, for phases beyond [`vmath::COS_MAX`]
+/// (reachable only far outside the domain).
+fn nodes_libm(n: usize, h: f64, p: f64, q: f64, a: f64) -> f64 {
     let mut sum = 0.5;
     for k in 1..=n {
         let s = k as f64 * h;
         let (c, sh) = cm1_shm(s);
         sum += (-p * c).exp() * (a * s - q * sh).cos();
     }
-    e0.exp() * (1.0 + big_e.lo) * h * sum
+    sum
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The run-time-dispatched sum (AVX-512 or AVX2 where the CPU has them)
+    /// gives the same bits as the baseline build, and agrees with libm.
+    #[test]
+    fn node_sum_is_width_independent_and_matches_libm() {
+        for &(h, p, q, a, n) in &[
+            (0.1, 3.0, 20.0, 0.7, 41),
+            (0.05, 0.5, 59.0, 1e-3, 130),
+            (0.3, 40.0, 0.0, 0.0, 9),
+            (0.02, 1e-3, 1.2, 5.0, 400),
+        ] {
+            let k_small = ((1.0 / h) as usize - 1).min(n);
+            let got = node_sum(k_small, n, h, p, q, a);
+            let base =
+                nodes::<true>(1, k_small, h, p, q, a) + nodes::<false>(k_small + 1, n, h, p, q, a);
+            assert_eq!(got.to_bits(), base.to_bits());
+            let libm = nodes_libm(n, h, p, q, a) - 0.5;
+            let scale: f64 = (1..=n).map(|k| (-p * cm1_shm(k as f64 * h).0).exp()).sum();
+            assert!((got - libm).abs() <= 1e-15 * scale, "{got} {libm}");
+        }
+    }
 }

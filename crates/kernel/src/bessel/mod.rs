@@ -36,6 +36,7 @@ mod line;
 mod naive;
 mod saddle;
 mod series;
+mod vmath;
 
 pub use naive::k_imag_naive;
 

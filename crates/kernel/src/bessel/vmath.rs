@@ -1,0 +1,202 @@
+//! Branch-free `exp` and `cos` for the quadrature loops, written so that the
+//! compiler vectorises a loop of calls (no table look-ups, no data-dependent
+//! branches: selections are bit masks).
+//!
+//! Region: the node loop of `line.rs` (arguments `-p (ch s - 1) <= 0`, `s`,
+//! and the phase `a s - q (sh s - s)`); not used elsewhere.
+//!
+//! `exp(x)`: `x` clamped to `[-708, 709]` (below, the true value `< 3.3e-308`
+//! is replaced by `~3e-308`: far below what a sum of O(1) nodes can see),
+//! `x = k ln 2 + r`, `k = round(x / ln 2)` by the `1.5 * 2^52` rounding trick,
+//! `r = (x - k L1) - k L2` with fdlibm's split `ln 2 = L1 + L2` (`L1` has 32
+//! trailing zero bits, so `k L1` and the first difference are exact for
+//! `|k| <= 1023`), `|r| <= 0.3466`; `e^r` by its Taylor polynomial of degree 13
+//! (truncation `0.3466^14 / 14! < 5e-18` relative) in Horner form, then
+//! `2^k` by building the exponent bits. Error: <= ~2 ulp (two roundings in
+//! the reduction, ~1 ulp from the last Horner steps).
+//!
+//! `cos(y)`: `n = round(2 y / pi)`, `r = ((y - n P1) - n P2) - n P2t` with
+//! fdlibm's 33-bit pieces of `pi/2` (`n P1`, `n P2` exact and the first
+//! difference exact for `|n| < 2^20`), `|r| <= pi/4 + tiny`; `cos r` and
+//! `sin r` by Taylor polynomials (to `r^16` and `r^17`; truncation
+//! `< 3e-18`), and the quadrant `n mod 4` selects `+-cos r`, `+-sin r`.
+//! Error: ~1 ulp plus `|n| * 2e-32` from the reduction, valid for
+//! `|y| <= COS_MAX = 2^19` (callers check their bound and use libm beyond).
+//! The argument itself already carries `|y| * 1.1e-16` from its formation,
+//! so the reduction is not the limiting error.
+//!
+//! Sources: Cody & Waite, Software Manual for the Elementary Functions
+//! (1980); fdlibm `e_exp.c`, `k_rem_pio2.c` (constants); Muller, Elementary
+//! Functions (2016) ch. 11. The code is written here.
+
+/// `simd_fn!(fn name(args) -> T { body })` defines `name`, which runs `body`
+/// compiled for the widest vector unit the CPU has (AVX-512F, else AVX2, else
+/// the baseline SSE2), chosen at run time by `std`'s cached detection. The
+/// body should be a loop of the `#[inline(always)]` functions of this module:
+/// they are inlined and vectorised at that width. No fused multiply-add is
+/// enabled and each lane does the same operations in the same order, so every
+/// width returns the same bits (tested in `line.rs`).
+macro_rules! simd_fn {
+    ($(#[$m:meta])* fn $name:ident($($a:ident: $t:ty),* $(,)?) -> $r:ty $body:block) => {
+        $(#[$m])*
+        fn $name($($a: $t),*) -> $r {
+            #[inline(always)]
+            fn body($($a: $t),*) -> $r $body
+            #[cfg(target_arch = "x86_64")]
+            {
+                #[target_feature(enable = "avx512f")]
+                unsafe fn avx512($($a: $t),*) -> $r {
+                    body($($a),*)
+                }
+                #[target_feature(enable = "avx2")]
+                unsafe fn avx2($($a: $t),*) -> $r {
+                    body($($a),*)
+                }
+                if std::arch::is_x86_feature_detected!("avx512f") {
+                    // SAFETY: the CPU supports AVX-512F (checked just above).
+                    return unsafe { avx512($($a),*) };
+                }
+                if std::arch::is_x86_feature_detected!("avx2") {
+                    // SAFETY: the CPU supports AVX2 (checked just above).
+                    return unsafe { avx2($($a),*) };
+                }
+            }
+            body($($a),*)
+        }
+    };
+}
+pub(crate) use simd_fn;
+
+/// `1.5 * 2^52`: adding and subtracting it rounds an f64 of magnitude
+/// `< 2^51` to the nearest integer, whose value sits in the low mantissa bits.
+const MAGIC: f64 = 6_755_399_441_055_744.0;
+
+const LN2_HI: f64 = 0.6931471803691238;
+const LN2_LO: f64 = 1.9082149292705877e-10;
+const LOG2E: f64 = std::f64::consts::LOG2_E;
+
+/// `1 / k!` for `k = 13, 12, ..., 2` (Horner order).
+const EXP_C: [f64; 12] = [
+    1.0 / 6_227_020_800.0,
+    1.0 / 479_001_600.0,
+    1.0 / 39_916_800.0,
+    1.0 / 3_628_800.0,
+    1.0 / 362_880.0,
+    1.0 / 40_320.0,
+    1.0 / 5040.0,
+    1.0 / 720.0,
+    1.0 / 120.0,
+    1.0 / 24.0,
+    1.0 / 6.0,
+    1.0 / 2.0,
+];
+
+/// `e^x` (see the module docs), vectorisable.
+#[inline(always)]
+pub(crate) fn exp(x: f64) -> f64 {
+    let x = x.clamp(-708.0, 709.0);
+    let t = x * LOG2E + MAGIC;
+    let kf = t - MAGIC;
+    let k = (t.to_bits() as i64).wrapping_sub(MAGIC.to_bits() as i64);
+    let r = (x - kf * LN2_HI) - kf * LN2_LO;
+    let mut p = EXP_C[0];
+    for &c in &EXP_C[1..] {
+        p = p * r + c;
+    }
+    let er = 1.0 + r * (1.0 + r * p);
+    er * f64::from_bits(((k + 1023) as u64) << 52)
+}
+
+/// Largest `|y|` for which [`cos`] is accurate (see the module docs).
+pub(crate) const COS_MAX: f64 = 524_288.0;
+
+const PIO2_1: f64 = 1.5707963267341256;
+const PIO2_2: f64 = 6.077100506303966e-11;
+const PIO2_2T: f64 = 2.0222662487959506e-21;
+const TWO_OVER_PI: f64 = std::f64::consts::FRAC_2_PI;
+
+/// `(-1)^k / (2k)!` for `k = 8, 7, ..., 1` (Horner order, `cos r - 1` over `r^2`).
+const COS_C: [f64; 8] = [
+    1.0 / 20_922_789_888_000.0,
+    -1.0 / 87_178_291_200.0,
+    1.0 / 479_001_600.0,
+    -1.0 / 3_628_800.0,
+    1.0 / 40_320.0,
+    -1.0 / 720.0,
+    1.0 / 24.0,
+    -1.0 / 2.0,
+];
+
+/// `(-1)^k / (2k + 1)!` for `k = 8, 7, ..., 1` (Horner order, `sin r / r - 1` over `r^2`).
+const SIN_C: [f64; 8] = [
+    1.0 / 355_687_428_096_000.0,
+    -1.0 / 1_307_674_368_000.0,
+    1.0 / 6_227_020_800.0,
+    -1.0 / 39_916_800.0,
+    1.0 / 362_880.0,
+    -1.0 / 5040.0,
+    1.0 / 120.0,
+    -1.0 / 6.0,
+];
+
+/// `cos y` for `|y| <= COS_MAX` (see the module docs), vectorisable.
+#[inline(always)]
+pub(crate) fn cos(y: f64) -> f64 {
+    let t = y * TWO_OVER_PI + MAGIC;
+    let nf = t - MAGIC;
+    let n = t.to_bits().wrapping_sub(MAGIC.to_bits());
+    let r = ((y - nf * PIO2_1) - nf * PIO2_2) - nf * PIO2_2T;
+    let z = r * r;
+    let mut pc = COS_C[0];
+    let mut ps = SIN_C[0];
+    for i in 1..COS_C.len() {
+        pc = pc * z + COS_C[i];
+        ps = ps * z + SIN_C[i];
+    }
+    let c = 1.0 + z * pc;
+    let s = r + r * (z * ps);
+    // Quadrant n mod 4: cos r, -sin r, -cos r, sin r.
+    let odd = (n & 1).wrapping_neg(); // all ones when n is odd
+    let v = (s.to_bits() & odd) | (c.to_bits() & !odd);
+    let sign = ((n.wrapping_add(1)) & 2) << 62;
+    f64::from_bits(v ^ sign)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Error in ulp of `f` against libm at `n` points of `[a, b]`.
+    fn max_ulp(f: fn(f64) -> f64, g: fn(f64) -> f64, a: f64, b: f64, n: usize) -> f64 {
+        let mut worst = 0.0_f64;
+        for i in 0..=n {
+            let x = a + (b - a) * i as f64 / n as f64;
+            let want = g(x);
+            let got = f(x);
+            // ulp of the result, floored at that of 1e-3 for cos near its zeros
+            // (there the absolute error is what the quadrature sees).
+            let ulp = f64::EPSILON * want.abs().max(if want.abs() < 1.0 { 1e-3 } else { 0.0 });
+            worst = worst.max((got - want).abs() / ulp);
+        }
+        worst
+    }
+
+    #[test]
+    fn exp_matches_libm() {
+        assert!(max_ulp(exp, f64::exp, -700.0, 700.0, 200_001) <= 3.0);
+        assert!(max_ulp(exp, f64::exp, -2.0, 2.0, 100_001) <= 3.0);
+        assert_eq!(exp(0.0), 1.0);
+        assert!(exp(-1e300) > 0.0 && exp(-1e300) < 1e-307);
+    }
+
+    #[test]
+    fn cos_matches_libm() {
+        assert!(max_ulp(cos, f64::cos, -10.0, 10.0, 200_001) <= 3.0);
+        assert!(max_ulp(cos, f64::cos, -COS_MAX, COS_MAX, 400_001) <= 3.0);
+        // Absolute error near the zeros.
+        for k in 1..2000 {
+            let y = (k as f64 - 0.5) * std::f64::consts::PI;
+            assert!((cos(y) - y.cos()).abs() <= 3.0 * f64::EPSILON * 1e-3_f64.max(y.cos().abs()));
+        }
+    }
+}
