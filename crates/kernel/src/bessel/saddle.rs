@@ -28,7 +28,9 @@
 //!
 //! Error: a few 1e-16 relative to the envelope `sqrt(2 pi / X)`; measured
 //! <= 7e-15 (including the `Phi` reduction at `nu ~ 200`). Cost: ~26-80
-//! nodes, ~2 Newton steps each (1-4 us).
+//! nodes, ~2 Newton steps each. The loop is latency-bound (each node starts
+//! from the previous one), so the two halves `tau > 0`, `tau < 0` advance in
+//! lock step as two independent chains: 1.4x faster, same bits.
 //! Sources: DLMF 10.32.9, 10.45, 2.4(iv); Gil, Segura & Temme, J. Comput.
 //! Phys. 175 (2002) 398 and ACM TOMS 30 (2004) 145 (non-oscillating integral
 //! representations for `x < nu`); the `H(w) = i tau^2` parametrisation and its
@@ -143,65 +145,79 @@ pub(crate) fn phase(nu: f64, x: f64) -> (Dd, f64) {
     (mu.mul_f64(nu) - big_x, big_x.hi)
 }
 
-/// Integrate `e^{-tau^2} w'(tau)` over `tau = k h dir`, `k = 1..=n`.
+/// Integrate `e^{-tau^2} w'(tau)` over `tau = k h dir`, `k = 1..=n`, for
+/// both directions `dir = +1, -1` at once.
 ///
 /// Each node: third-order Taylor predictor from the previous node (the
 /// derivatives of `w` follow from `H'(w) w' = 2 i tau`), then Newton steps
 /// until the correction is `<= 1e-8 |w|` (the remaining error is then
 /// ~1e-16); `H'` at the corrected point is updated to second order with `H''`.
+/// The two directions are independent continuations advanced in lock step
+/// (Newton runs until both have converged): two dependency chains the CPU
+/// overlaps, which nearly halves the time of this latency-bound loop.
 #[inline]
-fn half(dir: f64, h: f64, n: usize, big_x: f64, nu: f64, w1: C) -> C {
+fn halves(h: f64, n: usize, big_x: f64, nu: f64, w1: C) -> [C; 2] {
     let i2 = C::new(0.0, 2.0);
+    let zero = C::new(0.0, 0.0);
     // State at tau = 0: w = 0, w' = w1, H' = 0, H'' = X, H''' = -nu.
-    let mut w = C::new(0.0, 0.0);
-    let mut dw = w1;
-    let mut hd = [
-        C::new(0.0, 0.0),
-        C::new(0.0, 0.0),
-        C::new(big_x, 0.0),
-        C::new(-nu, 0.0),
-    ];
-    let mut acc = C::new(0.0, 0.0);
-    let step = dir * h;
+    let mut w = [zero; 2];
+    let mut dw = [w1; 2];
+    let mut hd = [[zero, zero, C::new(big_x, 0.0), C::new(-nu, 0.0)]; 2];
+    let mut acc = [zero; 2];
+    let dirs = [1.0, -1.0];
     for k in 1..=n {
-        let tau = dir * k as f64 * h;
-        // w'' and w''' at the previous node.
-        let (w2, w3) = if k == 1 {
-            // At the saddle (H' = 0): w'' = -H''' w'^2 / (3 H'').
-            let w2 = hd[3].mul(dw).mul(dw).div(hd[2].scale(-3.0));
-            (w2, C::new(0.0, 0.0))
-        } else {
-            let w2 = i2.sub(hd[2].mul(dw).mul(dw)).div(hd[1]);
-            let w3 = hd[3]
-                .mul(dw)
-                .mul(dw)
-                .mul(dw)
-                .add(hd[2].mul(dw).mul(w2).scale(3.0))
-                .div(hd[1])
-                .scale(-1.0);
-            (w2, w3)
-        };
-        let mut wn = w
-            .add(dw.scale(step))
-            .add(w2.scale(0.5 * step * step))
-            .add(w3.scale(step * step * step / 6.0));
-        let target = C::new(0.0, tau * tau);
-        let mut it = 0;
-        loop {
-            let hv = h_derivs(wn, big_x, nu);
-            let delta = hv[0].sub(target).div(hv[1]);
-            wn = wn.sub(delta);
-            hd = hv;
-            hd[1] = hv[1].sub(hv[2].mul(delta));
-            it += 1;
-            if delta.abs1() <= 1e-8 * wn.abs1() || it == 12 {
+        let mut wn = [zero; 2];
+        let mut target = [zero; 2];
+        let mut tau = [0.0; 2];
+        for l in 0..2 {
+            let step = dirs[l] * h;
+            tau[l] = dirs[l] * k as f64 * h;
+            let hdl = &hd[l];
+            let d = dw[l];
+            // w'' and w''' at the previous node.
+            let (w2, w3) = if k == 1 {
+                // At the saddle (H' = 0): w'' = -H''' w'^2 / (3 H'').
+                (hdl[3].mul(d).mul(d).div(hdl[2].scale(-3.0)), zero)
+            } else {
+                let w2 = i2.sub(hdl[2].mul(d).mul(d)).div(hdl[1]);
+                let w3 = hdl[3]
+                    .mul(d)
+                    .mul(d)
+                    .mul(d)
+                    .add(hdl[2].mul(d).mul(w2).scale(3.0))
+                    .div(hdl[1])
+                    .scale(-1.0);
+                (w2, w3)
+            };
+            wn[l] = w[l]
+                .add(d.scale(step))
+                .add(w2.scale(0.5 * step * step))
+                .add(w3.scale(step * step * step / 6.0));
+            target[l] = C::new(0.0, tau[l] * tau[l]);
+        }
+        let mut done = [false; 2];
+        for _ in 0..12 {
+            for l in 0..2 {
+                if done[l] {
+                    continue;
+                }
+                let hv = h_derivs(wn[l], big_x, nu);
+                let delta = hv[0].sub(target[l]).div(hv[1]);
+                wn[l] = wn[l].sub(delta);
+                hd[l] = hv;
+                hd[l][1] = hv[1].sub(hv[2].mul(delta));
+                done[l] = delta.abs1() <= 1e-8 * wn[l].abs1();
+            }
+            if done[0] && done[1] {
                 break;
             }
         }
-        w = wn;
-        // w' = 2 i tau / H'(w)
-        dw = C::new(0.0, 2.0 * tau).div(hd[1]);
-        acc = acc.add(dw.scale((-tau * tau).exp()));
+        for l in 0..2 {
+            w[l] = wn[l];
+            // w' = 2 i tau / H'(w)
+            dw[l] = C::new(0.0, 2.0 * tau[l]).div(hd[l][1]);
+            acc[l] = acc[l].add(dw[l].scale((-tau[l] * tau[l]).exp()));
+        }
     }
     acc
 }
@@ -213,8 +229,7 @@ pub(crate) fn ks_saddle(nu: f64, x: f64) -> f64 {
     let n = (6.3 / h).ceil() as usize;
     let s = (2.0 / big_x).sqrt() * std::f64::consts::FRAC_1_SQRT_2;
     let w1 = C::new(s, s); // e^{i pi/4} sqrt(2/X)
-    let up = half(1.0, h, n, big_x, nu, w1);
-    let down = half(-1.0, h, n, big_x, nu, w1);
+    let [up, down] = halves(h, n, big_x, nu, w1);
     let j = w1.add(up).add(down).scale(h);
     let (c, sn) = phi.cos_sin();
     // Re(e^{-i Phi} J)
