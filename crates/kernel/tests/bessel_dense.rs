@@ -24,7 +24,7 @@ fn envelope(nu: f64, x: f64) -> f64 {
 }
 
 /// Rough region split, as the dispatch in `bessel/mod.rs`.
-const REGIONS: [&str; 4] = ["x<=1", "x>=nu", "x<nu,Phi<3", "x<nu,Phi>=3"];
+const REGIONS: [&str; 4] = ["x<=1", "x>=nu", "x<nu,Phi<5", "x<nu,Phi>=5"];
 
 fn region(nu: f64, x: f64) -> usize {
     if x <= 1.0 {
@@ -34,7 +34,7 @@ fn region(nu: f64, x: f64) -> usize {
     } else {
         let r = nu / x;
         let phi = nu * (r + (r * r - 1.0).sqrt()).ln() - ((nu - x) * (nu + x)).sqrt();
-        if phi < 3.0 {
+        if phi < 5.0 {
             2
         } else {
             3

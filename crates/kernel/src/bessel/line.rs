@@ -18,7 +18,8 @@
 //! cancellation. Near the turning point (`eps -> 0`) eps is kept at
 //! `>= EPS_SCALE nu^{-1/3}`, the Airy scale of the merging saddles, which
 //! costs a factor `e^{nu (eps - sin eps)} <~ 1.3` (x >= nu) or
-//! `e^{E} <~ 10` (x < nu, band) in cancellation.
+//! `e^{E} <~ 25` (x < nu, band: `E ~ z + 1/6` with `z = (nu - x) nu^{-1/3}`,
+//! `Phi ~ 0.94 z^{3/2}`, so `z <~ 3` at `Phi < PHI_SADDLE = 5`) in cancellation.
 //!
 //! Step: the integrand is entire; shifting the rule's contour by `+-i d`
 //! (`d < eps`) grows it by `e^{G(d)}`, `G(d) = max E(eps -+ d) - E(eps)`, so the

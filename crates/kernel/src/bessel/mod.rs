@@ -14,8 +14,8 @@
 //! |---|---|---|
 //! | `nu > 2e4` or `x > 1e6` (far outside the domain; unchecked path only) | leading-order asymptotics, finite only | `asymptotic.rs` |
 //! | `x <= 1`, or `x < nu` with series terms growing `<= 20x` | power series, double-double phase | `series.rs` |
-//! | `x < nu`, `Phi = nu acosh(nu/x) - sqrt(nu^2-x^2) >= 3` | steepest descent through one saddle, `H(w) = i tau^2`, trapezoid in `tau` | `saddle.rs` |
-//! | `x < nu`, `Phi < 3` (turning-point band) | trapezoid on `Im t = pi/2 - eps`, `eps = nu^{-1/3}` | `line.rs` |
+//! | `x < nu`, `Phi = nu acosh(nu/x) - sqrt(nu^2-x^2) >= 5` | steepest descent through one saddle, `H(w) = i tau^2`, trapezoid in `tau` | `saddle.rs` |
+//! | `x < nu`, `Phi < 5` (turning-point band) | trapezoid on `Im t = pi/2 - eps`, `eps = nu^{-1/3}` | `line.rs` |
 //! | `x >= nu`, `x > 1` | trapezoid on the line through the saddle, `eps = max(acos(nu/x), nu^{-1/3})` | `line.rs` |
 //!
 //! `dd.rs` holds the double-double helpers for the large phases/exponents.
@@ -45,7 +45,7 @@ pub use naive::k_imag_naive;
 const SERIES_X: f64 = 1.0;
 const SERIES_GROWTH: f64 = 20.0;
 /// Saddle-point integral for `x < nu` where `Phi(nu, x) >= PHI_SADDLE`.
-const PHI_SADDLE: f64 = 3.0;
+const PHI_SADDLE: f64 = 5.0;
 /// Beyond these (far outside the domain, reachable only through the unchecked
 /// path) only the leading-order asymptotics are used, to stay finite.
 const NU_FAR: f64 = 2.0e4;
@@ -99,9 +99,9 @@ pub enum Region {
     Far,
     /// Power series (`x <= 1`, or `x < nu` with mild term growth).
     Series,
-    /// `x < nu`, `Phi >= 3`: steepest descent through one saddle.
+    /// `x < nu`, `Phi >= 5`: steepest descent through one saddle.
     Saddle,
-    /// `x < nu`, `Phi < 3`: trapezoid on the line below the merging saddles.
+    /// `x < nu`, `Phi < 5`: trapezoid on the line below the merging saddles.
     Band,
     /// `x >= nu`, `x > 1`: trapezoid on the line through the saddle.
     Line,
