@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Time K_{i nu}(x): wedgecontact against python-flint and mpmath, same points, one run.
 
-    python3 scripts/bench_bessel.py [--n-nu 16] [--n-x 16] [--repeat 15]
+    python3 scripts/bench_bessel.py [--n-nu 16] [--n-x 16] [--repeat 15] [--cpu]
 
 Points: a grid of nu in [0, 60] and x in [0.01, 60] (log-spaced), covering
 x < nu (oscillatory region) and x > nu. Timings per value:
@@ -12,6 +12,11 @@ x < nu (oscillatory region) and x > nu. Timings per value:
   call overhead), median over points;
 * python-flint ``acb(x).bessel_k(acb(0, nu))`` at ctx.prec = 53, median over points;
 * mpmath ``besselk(1j*nu, x)`` at mp.dps = 15, median over points.
+
+With ``--cpu`` every time is CPU time of this process (``time.process_time``)
+instead of wall time: on a loaded machine other jobs' time slices then do not
+count (run with ``RAYON_NUM_THREADS=1`` so that the vectorised row is the cost
+of one thread; with two threads it sums both).
 
 Also reports the largest error of each against flint at 300 bits (relative
 where x >= nu; on the scaled value relative to its envelope where x < nu,
@@ -78,16 +83,19 @@ def error_metric(value: np.ndarray, ref: np.ndarray, nu: np.ndarray, x: np.ndarr
     return np.where(np.isfinite(err), err, np.inf)
 
 
+CLOCK = time.perf_counter
+
+
 def per_point_times(func, nu: np.ndarray, x: np.ndarray, inner: int = 1):
     """Per-value time of func(nu_i, x_i) at each point (best of 3), and the values."""
     times, values = [], []
     for n, v in zip(nu.tolist(), x.tolist()):
         best = math.inf
         for _ in range(3):
-            t0 = time.perf_counter()
+            t0 = CLOCK()
             for _ in range(inner):
                 r = func(n, v)
-            best = min(best, (time.perf_counter() - t0) / inner)
+            best = min(best, (CLOCK() - t0) / inner)
         times.append(best)
         values.append(r)
     return np.array(times), np.array(values, dtype=float)
@@ -106,9 +114,9 @@ def measure(n_nu: int, n_x: int, repeat: int):
     wc.bessel_k_imag(nu, x)  # warm-up (thread pool)
     batch = []
     for _ in range(repeat):
-        t0 = time.perf_counter()
+        t0 = CLOCK()
         ours = wc.bessel_k_imag(nu, x)
-        batch.append((time.perf_counter() - t0) / nu.size)
+        batch.append((CLOCK() - t0) / nu.size)
     rows.append(("wedgecontact (vectorised)", statistics.median(batch), ours))
 
     t, v = per_point_times(lambda n, s: wc.bessel_k_imag(n, s), nu, x, inner=20)
@@ -133,7 +141,11 @@ def main() -> None:
     ap.add_argument("--n-nu", type=int, default=24)
     ap.add_argument("--n-x", type=int, default=24)
     ap.add_argument("--repeat", type=int, default=15)
+    ap.add_argument("--cpu", action="store_true", help="CPU time of this process, not wall time")
     args = ap.parse_args()
+    global CLOCK
+    if args.cpu:
+        CLOCK = time.process_time
     n, n_osc, rows = measure(args.n_nu, args.n_x, args.repeat)
     ours = rows[0][1]
     import flint
@@ -143,6 +155,8 @@ def main() -> None:
         f"{platform.python_implementation()} {platform.python_version()}, "
         f"mpmath {mpmath.__version__}, python-flint {flint.__version__}, wedgecontact {wc.__version__}"
     )
+    print()
+    print(f"Times: {'CPU time (time.process_time)' if args.cpu else 'wall time'}.")
     print()
     print(
         "| method | median time per value | ratio to wedgecontact (vectorised) | max error | median error |"

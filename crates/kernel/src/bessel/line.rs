@@ -28,8 +28,15 @@
 //! `E` (up to ~1500 in size) and `a` are formed in double-double
 //! (`sin eps`, `cos eps` by `dd::sincos_dd`). Typically 12-60 nodes.
 //!
-//! Error: ~1e-16 times the cancellation factor above; measured <= 1.6e-15
-//! for `x >= nu` and <= 5.5e-15 in the band `x < nu` (`nu, x <= 1500`).
+//! Node loop: 8 independent partial sums over the nodes with the
+//! branch-free `exp`/`cos` of `vmath.rs` (~2 ulp each), compiled for
+//! AVX-512F / AVX2 / SSE2 and chosen at run time (same bits on each); libm
+//! only where the phase could exceed `vmath::COS_MAX` (far outside the domain).
+//! About 7 ns per node with AVX-512 against 26 ns with libm.
+//!
+//! Error: ~1e-16 times the cancellation factor above; measured <= 6.7e-16
+//! for `x >= nu` and <= 5.3e-15 in the band `x < nu` (`nu, x <= 1500`,
+//! dense check).
 //! Sources: DLMF 10.32.9 and 10.45; Trefethen & Weideman, SIAM Rev. 56
 //! (2014) (trapezoid rule for analytic integrands); the shifted-line form is
 //! derived here.

@@ -18,7 +18,11 @@
 //! | `x < nu`, `Phi < 5` (turning-point band) | trapezoid on `Im t = pi/2 - eps`, `eps = nu^{-1/3}` | `line.rs` |
 //! | `x >= nu`, `x > 1` | trapezoid on the line through the saddle, `eps = max(acos(nu/x), nu^{-1/3})` | `line.rs` |
 //!
-//! `dd.rs` holds the double-double helpers for the large phases/exponents.
+//! `dd.rs` holds the double-double helpers for the large phases/exponents;
+//! `vmath.rs` the branch-free `exp`/`cos` of the line rules' node loop, run
+//! at the CPU's vector width. The band/saddle threshold `Phi = 5` is set by
+//! cost (the band rule is ~5x cheaper) within accuracy: the two rules differ
+//! by <= 2.7e-15 of the envelope for `Phi` in [3, 5), 7.9e-15 in [6, 8).
 //!
 //! Error metric: `|Ks - Ks_ref| / max(|Ks_ref|, m, f64::MIN_POSITIVE)` with `Ks`
 //! the scaled value `e^{pi nu/2} K_{i nu}(x)` and `m` the envelope
