@@ -206,3 +206,25 @@ fn near_the_edge_the_softplus_map_agrees_with_the_log_map() {
     let k = w.k_star(0.01, 0.01, 0.0).unwrap();
     assert!((k + 59.37939503504481).abs() * 0.02 < 1e-9, "{k}");
 }
+
+#[test]
+fn the_bessel_row_cache_of_a_thin_wedge_stays_within_its_byte_cap() {
+    // The Table 1 grid at alpha = 0.1: 33 radii of ~20 MB of rows each (about
+    // 0.7 GB), which the count limit alone (256 radii) let one wedge keep.
+    let w = Wedge::new(0.1, 0.3, Face::Clamped).unwrap();
+    let radii: Vec<f64> = (0..33).map(|i| 0.5625 + i as f64 / 32.0 * 0.875).collect();
+    let dz: Vec<f64> = (0..65).map(|l| l as f64 / 32.0).collect();
+    let grid = w.k_star_grid(&radii, &dz, Par::Rayon).unwrap();
+    let held = w.cache_bytes();
+    assert!(
+        held > 0 && held <= 512 << 20,
+        "rows cache holds {held} bytes"
+    );
+    // What the cache kept still gives the same bits.
+    let again = w.k_star_grid(&radii, &dz, Par::Rayon).unwrap();
+    assert!(grid
+        .values
+        .iter()
+        .zip(&again.values)
+        .all(|(a, b)| a.to_bits() == b.to_bits()));
+}

@@ -85,7 +85,7 @@ fn main() {
         s.a0 = rng.f64_in(1e-3, 2.0);
         s.b0 = rng.f64_in(1e-3, 2.0);
         s.beta = rng.f64_in(0.01, 1.0);
-        s.load = if rng.next() % 2 == 0 {
+        s.load = if rng.next().is_multiple_of(2) {
             Load::Displacement {
                 delta: rng.f64_in(1e-4, 1.0),
                 gamma: rng.f64_in(-0.1, 0.1),

@@ -74,7 +74,7 @@ impl Fft {
     /// of bin 0 (and `n/2` for even `n`) are taken as zero.
     pub(crate) fn inverse(&self, w: &mut Work) {
         w.spec[0].im = 0.0;
-        if self.len() % 2 == 0 {
+        if self.len().is_multiple_of(2) {
             w.spec[self.bins() - 1].im = 0.0;
         }
         let ok = self

@@ -117,7 +117,7 @@ impl KStarPart {
     fn value(&self, nx: usize, ny: usize, i: usize, k: usize, m: usize) -> f64 {
         let l = (2 * ny - 2) as f64;
         let at = |f: usize| self.hat[(i * ny + f) * nx + k];
-        let sign = if m % 2 == 0 { 1.0 } else { -1.0 };
+        let sign = if m.is_multiple_of(2) { 1.0 } else { -1.0 };
         let inner: f64 = (1..ny - 1)
             .map(|f| at(f) * (2.0 * std::f64::consts::PI * (f * m) as f64 / l).cos())
             .sum();

@@ -85,8 +85,12 @@ pub struct Wedge {
 /// `plan`, the hash of the table plan, which orders are interpolated).
 type RowsKey = (u64, u64, u64, u64, u64);
 
-/// At most this many cached radii (each ~2 * 64 * 400 doubles, ~0.4 MB).
+/// At most this many cached radii (each ~2 * 64 * 400 doubles, ~0.4 MB, on
+/// wide wedges) ...
 const ROWS_CACHE_MAX: usize = 256;
+/// ... and at most this many bytes: on thin wedges a radius' rows take ~20 MB
+/// (about 500 orders), so the count alone would let one wedge hold ~5 GB.
+const ROWS_CACHE_BYTES: usize = 512 << 20;
 
 impl Wedge {
     /// A wedge with default [`WedgeOptions`].
@@ -491,11 +495,20 @@ impl Wedge {
             Par::Rayon => cached.par_iter().enumerate().map(compute).collect(),
         };
         let mut cache = self.rows_cache.lock().unwrap_or_else(|e| e.into_inner());
-        if cache.len() + radii.len() > ROWS_CACHE_MAX {
+        let mut held: usize = cache.values().map(|r| r.bytes()).sum();
+        let new: usize = rows.iter().map(|r| r.bytes()).sum();
+        if cache.len() + radii.len() > ROWS_CACHE_MAX || held + new > ROWS_CACHE_BYTES {
             cache.clear();
+            held = 0;
         }
-        for (&r, rows) in radii.iter().zip(&rows).take(ROWS_CACHE_MAX) {
-            cache.entry(key(r)).or_insert_with(|| rows.clone());
+        for (&r, rows) in radii.iter().zip(&rows) {
+            if cache.len() >= ROWS_CACHE_MAX || held + rows.bytes() > ROWS_CACHE_BYTES {
+                break;
+            }
+            if let std::collections::hash_map::Entry::Vacant(e) = cache.entry(key(r)) {
+                held += rows.bytes();
+                e.insert(rows.clone());
+            }
         }
         rows
     }
