@@ -22,9 +22,13 @@ pub fn operator_bytes(nx: usize, ny: usize) -> usize {
     saturate(operator_bytes_f64(nx as f64, ny as f64))
 }
 
-/// Bytes of the `K_*` part on `nx x ny` nodes: a dense `nx x nx` block per
-/// frequency along the edge, `nx^2 ny` doubles (the table, transformed in
-/// place; this is what a [`crate::cache::KernelCache`] holds per grid).
+/// Bytes of the `K_*` part on `nx x ny` nodes at most: a dense `nx x nx`
+/// block per frequency along the edge, `nx^2 ny` doubles (the table,
+/// transformed in place). Where the kernel's radial Chebyshev proxy applies
+/// the part is held factored, `O(n^2 ny)` with `n <= 64` Chebyshev radii
+/// (what a [`crate::cache::KernelCache`] then counts); whether it applies is
+/// known only once `K_*` is evaluated (near the edge and on sharp wedges the
+/// kernel falls back to the dense table), so the budget keeps this bound.
 pub fn kstar_bytes(nx: usize, ny: usize) -> usize {
     saturate(kstar_bytes_f64(nx as f64, ny as f64))
 }

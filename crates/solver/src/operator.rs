@@ -13,12 +13,17 @@
 //!   circulant of size `(2 nx - 2) x (2 ny - 2)` holds it: `O(N)` memory
 //!   (its real spectrum, `nx ny` values) and `O(N log N)` per product
 //!   (real FFTs along y, then along x for the real and imaginary parts).
-//! - `C_*` is not Toeplitz in x: per frequency `f` along y a dense `nx x nx`
-//!   block `hat T_f`, `nx^2 ny` values (the `K_*` table transformed in place,
-//!   so the table and its spectra are never held together), `O(nx^2 ny)` per
-//!   product. It is what a [`KernelCache`] keeps. `C_R` is added into these
-//!   blocks (free, as they are dense anyway), so a wedge with `K_*` needs no
-//!   2-D FFT.
+//! - `C_*` is not Toeplitz in x. Where the kernel's radial Chebyshev proxy
+//!   holds `K_*` (many radii, away from the edge) the table is `L D_m L^T`
+//!   (`L`: `nx x n` Lagrange matrix, `n` = 32 or 64 Chebyshev radii) and the
+//!   FFT along y commutes with `L`: per frequency `f` the block is
+//!   `L hat D_f L^T`, `O(n^2 ny + nx n)` memory and `O(N n)` per product;
+//!   `C_R` then goes through its 2-D FFT. Elsewhere (few radii, or the proxy
+//!   falls back) a dense `nx x nx` block `hat T_f` per frequency, `nx^2 ny`
+//!   values (the `K_*` table transformed in place, so the table and its
+//!   spectra are never held together), `O(nx^2 ny)` per product, with `C_R`
+//!   added in (free, as the blocks are dense anyway). Either form is what a
+//!   [`KernelCache`] keeps.
 //!
 //! The spectra of `q` are stored frequency-major so each product runs over
 //! contiguous memory.
@@ -26,7 +31,7 @@
 use rayon::prelude::*;
 use std::sync::Arc;
 use std::time::Instant;
-use wedgecontact_kernel::wedge::{KStarTable, WedgeOptions};
+use wedgecontact_kernel::wedge::{ChebyshevTable, KStarGrid, KStarTable, WedgeOptions};
 use wedgecontact_kernel::Par;
 
 use crate::cache::KernelCache;
@@ -36,30 +41,69 @@ use crate::grid::Grid;
 use crate::memory;
 use crate::scene::Scene;
 
-/// The blocks `T_m = C_R + C_*` of an operator with `K_*` on one grid, in
-/// the frequency domain along y: a pure function of the wedge and the grid,
-/// kept in a [`KernelCache`] (scenes differing only in coating or load, and
-/// repeated grids, share it).
+/// The `K_*` part of an operator on one grid, in the frequency domain along
+/// y: a pure function of the wedge and the grid, kept in a [`KernelCache`]
+/// (scenes differing only in coating or load, and repeated grids, share it).
 #[derive(Debug)]
 pub(crate) struct KStarPart {
-    /// The circulant eigenvalues of `C_R + h^2 K_*` along y, `hat T_f[i][k]`
-    /// at `(i * ny + f) * nx + k` (`ny` bins: the period is `2 ny - 2`).
-    hat: Vec<f64>,
+    blocks: Blocks,
     /// The diagonal `C_R(0, 0) + h^2 K_*(r_i, r_i, 0)`.
     diag: Vec<f64>,
     /// `sum_k |C_R + C_*|` of block `m` on line `i`, at `i * ny + m`.
     abs_sums: Vec<f64>,
 }
 
+/// How the blocks are held.
+#[derive(Debug)]
+enum Blocks {
+    /// The circulant eigenvalues of `C_R + h^2 K_*` along y, `hat T_f[i][k]`
+    /// at `(i * ny + f) * nx + k` (`ny` bins: the period is `2 ny - 2`).
+    Dense(Vec<f64>),
+    /// `h^2 K_*` through the radial Chebyshev proxy, `C_R` apart (its 2-D FFT).
+    LowRank(LowRank),
+}
+
+/// `h^2 K_*(r_i, r_k, m h) = h^2 sum_pq L[i][p] D_m[p][q] L[k][q]`: the FFT
+/// along y commutes with the interpolation, so per bin `f` the block is
+/// `L (h^2 hat D_f) L^T`, an `O(nx n)` product instead of `O(nx^2)`.
+#[derive(Debug)]
+struct LowRank {
+    /// Number `n` of Chebyshev radii.
+    n: usize,
+    /// `L[k][p]` at `k * n + p`.
+    lag: Vec<f64>,
+    /// `h^2 hat D_f[p][q]` at `(f * n + p) * n + q`.
+    dhat: Vec<f64>,
+    /// `D_m[p][q]` at `(p * n + q) * ny + m` (for single entries).
+    d: Vec<f64>,
+}
+
 impl KStarPart {
     /// Bytes held.
     pub(crate) fn bytes(&self) -> usize {
-        8 * (self.hat.len() + self.diag.len() + self.abs_sums.len())
+        let blocks = match &self.blocks {
+            Blocks::Dense(hat) => hat.len(),
+            Blocks::LowRank(l) => l.lag.len() + l.dhat.len() + l.d.len(),
+        };
+        8 * (blocks + self.diag.len() + self.abs_sums.len())
     }
 
-    /// Transform `table` (on the grid's radii and `dz = m h`) in place into
-    /// the spectra of `C_R + h^2 K_*` along y (`cr` gives `C_R`).
-    fn new(table: KStarTable, cr: &[f64], grid: &Grid, fy: &Fft, par: Par) -> KStarPart {
+    /// True when the blocks hold `C_R` too (no 2-D FFT of `C_R` is needed).
+    fn holds_cr(&self) -> bool {
+        matches!(self.blocks, Blocks::Dense(_))
+    }
+
+    /// The part for `grid` from the kernel's grid of `K_*` (on the grid's
+    /// radii and `dz = m h`; `cr` gives `C_R`).
+    fn new(table: KStarGrid, cr: &[f64], grid: &Grid, fy: &Fft, par: Par) -> KStarPart {
+        match table {
+            KStarGrid::Dense(t) => Self::dense(t, cr, grid, fy, par),
+            KStarGrid::Chebyshev(c) => Self::low_rank(c, cr, grid, fy, par),
+        }
+    }
+
+    /// Transform `table` in place into the spectra of `C_R + h^2 K_*` along y.
+    fn dense(table: KStarTable, cr: &[f64], grid: &Grid, fy: &Fft, par: Par) -> KStarPart {
         let (nx, ny, h2) = (grid.nx, grid.ny, grid.h * grid.h);
         debug_assert_eq!((table.radii.len(), table.dz.len()), (nx, ny));
         let l = fy.len();
@@ -106,22 +150,156 @@ impl KStarPart {
                 .for_each_init(init, |w, (i, (s, sums))| slab(w, i, s, sums)),
         }
         KStarPart {
-            hat,
+            blocks: Blocks::Dense(hat),
             diag,
             abs_sums,
         }
     }
 
-    /// `T_m[i][k]` from the spectra: the inverse of the even extension's
-    /// real DFT (`O(ny)`).
-    fn value(&self, nx: usize, ny: usize, i: usize, k: usize, m: usize) -> f64 {
-        let l = (2 * ny - 2) as f64;
-        let at = |f: usize| self.hat[(i * ny + f) * nx + k];
-        let sign = if m % 2 == 0 { 1.0 } else { -1.0 };
-        let inner: f64 = (1..ny - 1)
-            .map(|f| at(f) * (2.0 * std::f64::consts::PI * (f * m) as f64 / l).cos())
-            .sum();
-        (at(0) + sign * at(ny - 1) + 2.0 * inner) / l
+    /// Keep the proxy's factors and the spectra of `h^2 D_m[p][q]` along y.
+    /// The diagonal and the row sums come from the interpolated table, one
+    /// line at a time (bit for bit the dense part's).
+    fn low_rank(c: ChebyshevTable, cr: &[f64], grid: &Grid, fy: &Fft, par: Par) -> KStarPart {
+        let (nx, ny, h2) = (grid.nx, grid.ny, grid.h * grid.h);
+        debug_assert_eq!((c.radii.len(), c.dz.len()), (nx, ny));
+        let (n, l) = (c.degree(), fy.len());
+        // Line i: the diagonal entry, then the block row sums [m].
+        let mut abs_sums = vec![0.0; nx * ny];
+        let mut diag = vec![0.0; nx];
+        let line = |row: &mut Vec<f64>, i: usize, d: &mut f64, sums: &mut [f64]| {
+            row.fill(0.0);
+            c.add_row(i, row);
+            *d = cr[0] + h2 * row[i * ny];
+            for k in 0..nx {
+                for m in 0..ny {
+                    sums[m] += (cr[m * nx + i.abs_diff(k)] + h2 * row[k * ny + m]).abs();
+                }
+            }
+        };
+        let init = || vec![0.0; nx * ny];
+        match par {
+            Par::Seq => {
+                let mut row = init();
+                diag.iter_mut()
+                    .zip(abs_sums.chunks_mut(ny))
+                    .enumerate()
+                    .for_each(|(i, (d, sums))| line(&mut row, i, d, sums));
+            }
+            Par::Rayon => diag
+                .par_iter_mut()
+                .zip(abs_sums.par_chunks_mut(ny))
+                .enumerate()
+                .for_each_init(init, |row, (i, (d, sums))| line(row, i, d, sums)),
+        }
+        // Spectra per pair (p, q), [pq][f], then frequency-major [f][pq].
+        let d = c.values();
+        let mut spec = vec![0.0; n * n * ny];
+        chunks_fft(par, fy, &mut spec, ny, |w, pq, out| {
+            let row = &d[pq * ny..(pq + 1) * ny];
+            w.x.fill(0.0);
+            for m in 0..ny {
+                let t = h2 * row[m];
+                w.x[m] = t;
+                if m > 0 {
+                    w.x[l - m] = t;
+                }
+            }
+            fy.forward(w);
+            for (o, s) in out.iter_mut().zip(&w.spec) {
+                *o = s.re;
+            }
+        });
+        let mut dhat = vec![0.0; n * n * ny];
+        for pq in 0..n * n {
+            for f in 0..ny {
+                dhat[f * n * n + pq] = spec[pq * ny + f];
+            }
+        }
+        KStarPart {
+            blocks: Blocks::LowRank(LowRank {
+                n,
+                lag: c.lagrange().to_vec(),
+                dhat,
+                d: d.to_vec(),
+            }),
+            diag,
+            abs_sums,
+        }
+    }
+
+    /// `T_m[i][k]` (`cr` gives `C_R`): from the dense spectra by the inverse
+    /// of the even extension's real DFT (`O(ny)`), or from the factors (`O(n^2)`).
+    fn value(
+        &self,
+        cr: &[f64],
+        nx: usize,
+        ny: usize,
+        h2: f64,
+        (i, k, m): (usize, usize, usize),
+    ) -> f64 {
+        match &self.blocks {
+            Blocks::Dense(hat) => {
+                let l = (2 * ny - 2) as f64;
+                let at = |f: usize| hat[(i * ny + f) * nx + k];
+                let sign = if m % 2 == 0 { 1.0 } else { -1.0 };
+                let inner: f64 = (1..ny - 1)
+                    .map(|f| at(f) * (2.0 * std::f64::consts::PI * (f * m) as f64 / l).cos())
+                    .sum();
+                (at(0) + sign * at(ny - 1) + 2.0 * inner) / l
+            }
+            Blocks::LowRank(lr) => {
+                let n = lr.n;
+                let (li, lk) = (&lr.lag[i * n..(i + 1) * n], &lr.lag[k * n..(k + 1) * n]);
+                let star: f64 = (0..n)
+                    .map(|p| {
+                        li[p]
+                            * (0..n)
+                                .map(|q| lr.d[(p * n + q) * ny + m] * lk[q])
+                                .sum::<f64>()
+                    })
+                    .sum();
+                cr[m * nx + i.abs_diff(k)] + h2 * star
+            }
+        }
+    }
+}
+
+impl LowRank {
+    /// `out[i] += sum_k (L hat D_f L^T)[i][k] (re, im)[k]` over `k` in
+    /// `klo..khi` (elsewhere `re`, `im` vanish); `out` is `[re | im][i]`.
+    fn add_product(
+        &self,
+        f: usize,
+        re: &[f64],
+        im: &[f64],
+        (klo, khi): (usize, usize),
+        out: &mut [f64],
+    ) {
+        let n = self.n;
+        let nx = re.len();
+        // u = L^T Q_f
+        let (mut ur, mut ui) = (vec![0.0; n], vec![0.0; n]);
+        for k in klo..khi {
+            let lk = &self.lag[k * n..(k + 1) * n];
+            let (a, b) = (re[k], im[k]);
+            for p in 0..n {
+                ur[p] += lk[p] * a;
+                ui[p] += lk[p] * b;
+            }
+        }
+        // v = hat D_f u
+        let dh = &self.dhat[f * n * n..(f + 1) * n * n];
+        let (mut vr, mut vi) = (vec![0.0; n], vec![0.0; n]);
+        for p in 0..n {
+            (vr[p], vi[p]) = dot2(&dh[p * n..(p + 1) * n], &ur, &ui);
+        }
+        // out += L v
+        let (or, oi) = out.split_at_mut(nx);
+        for i in 0..nx {
+            let (a, b) = dot2(&self.lag[i * n..(i + 1) * n], &vr, &vi);
+            or[i] += a;
+            oi[i] += b;
+        }
     }
 }
 
@@ -302,7 +480,7 @@ impl Operator {
                 let dz: Vec<f64> = (0..ny).map(|m| m as f64 * h).collect();
                 let room = memory::operator_bytes(nx, ny) - memory::kstar_bytes(nx, ny);
                 Some(cache.part(&wedge, &radii, &dz, room, || {
-                    let table = wedge.k_star_grid(&radii, &dz, par)?;
+                    let table = wedge.k_star_grid_factored(&radii, &dz, par)?;
                     let t = Instant::now();
                     let part = KStarPart::new(table, &cr, grid, &fy, par);
                     transform = t.elapsed().as_secs_f64();
@@ -322,7 +500,7 @@ impl Operator {
             kernel_seconds,
             assembly_seconds: 0.0,
         };
-        if op.kstar.is_none() {
+        if !op.kstar.as_ref().is_some_and(|k| k.holds_cr()) {
             op.cr_hat = op.cr_spectrum(par);
         }
         op.norm_inf = op.row_sum_max(par);
@@ -403,7 +581,7 @@ impl Operator {
         let m = j.abs_diff(l);
         match &self.kstar {
             Some(t) if m == 0 && i == k => t.diag[i],
-            Some(t) => t.value(nx, ny, i, k, m),
+            Some(t) => t.value(&self.cr, nx, ny, self.grid.h * self.grid.h, (i, k, m)),
             None => self.cr[m * nx + i.abs_diff(k)],
         }
     }
@@ -446,7 +624,24 @@ impl Operator {
         drop(cols);
         // Without K_*, C_R per bin f: the circulant along x, on the real and
         // imaginary parts separately (its spectrum is real); [f][re | im][i].
-        let mut yr = vec![0.0; if self.kstar.is_none() { ny * 2 * nx } else { 0 }];
+        let dense = match self.kstar.as_deref() {
+            Some(KStarPart {
+                blocks: Blocks::Dense(hat),
+                ..
+            }) => Some(hat),
+            _ => None,
+        };
+        let low_rank = match self.kstar.as_deref() {
+            Some(KStarPart {
+                blocks: Blocks::LowRank(lr),
+                ..
+            }) => Some(lr),
+            _ => None,
+        };
+        // Columns of q that vanish have zero spectra: the sums skip them in
+        // whole lanes of four ([`dot2`]), adding only exact zeros less.
+        let (klo, khi) = lanes(nx, |k| (0..ny).any(|j| q[j * nx + k] != 0.0));
+        let mut yr = vec![0.0; if dense.is_none() { ny * 2 * nx } else { 0 }];
         chunks_fft(par, &self.fx, &mut yr, 2 * nx, |w, f, out| {
             let c = &self.cr_hat[f * nx..(f + 1) * nx];
             for (part, src) in [&sre, &sim].into_iter().enumerate() {
@@ -459,19 +654,20 @@ impl Operator {
                 self.fx.inverse(w);
                 out[part * nx..(part + 1) * nx].copy_from_slice(&w.x[..nx]);
             }
+            if let Some(lr) = low_rank {
+                let s = f * nx..(f + 1) * nx;
+                lr.add_product(f, &sre[s.clone()], &sim[s], (klo, khi), out);
+            }
         });
-        // Per line i: Y_f = sum_k hat T_f[i][k] Q_f[k] (or the C_R product
+        // Per line i: Y_f = sum_k hat T_f[i][k] Q_f[k] (or the products
         // above), then back to y.
-        // Columns of q that vanish have zero spectra: the sums skip them in
-        // whole lanes of four ([`dot2`]), adding only exact zeros less.
-        let (klo, khi) = lanes(nx, |k| (0..ny).any(|j| q[j * nx + k] != 0.0));
         let mut lines = vec![0.0; nx * ny];
         chunks_fft(par, &self.fy, &mut lines, ny, |w, i, line| {
             for f in 0..ny {
-                w.spec[f] = match &self.kstar {
-                    Some(t) => {
+                w.spec[f] = match dense {
+                    Some(hat) => {
                         let row = (i * ny + f) * nx;
-                        let t = &t.hat[row + klo..row + khi];
+                        let t = &hat[row + klo..row + khi];
                         let s = f * nx + klo..f * nx + khi;
                         let (re, im) = dot2(t, &sre[s.clone()], &sim[s]);
                         C64::new(re, im)
@@ -653,6 +849,110 @@ mod tests {
         let r = grid.h * rect_integral(2.5, 3.5, 2.5, 3.5);
         assert!((op.entry(p, s) - op.entry(s, p)).abs() < 1e-15);
         assert!((op.entry(p, s) - r - image).abs() < 1e-14);
+    }
+
+    /// Whether the operator holds its `K_*` part factored.
+    fn is_low_rank(op: &Operator) -> bool {
+        matches!(
+            op.kstar.as_deref(),
+            Some(KStarPart {
+                blocks: Blocks::LowRank(_),
+                ..
+            })
+        )
+    }
+
+    #[test]
+    fn factored_matvec_equals_dense_sum() {
+        // 65 radii: the proxy applies (degree 32), K_* enters factored.
+        let mut scene = Scene::table1(Face::Clamped, 0.0);
+        scene.alpha = 1.4;
+        let r = crate::grid::Rectangle {
+            x_lo: -0.25,
+            x_hi: 0.25,
+            y_half: 1.0 / 32.0,
+        };
+        let grid = Grid::on(&r, 1.0 / 128.0).unwrap();
+        assert!(is_low_rank(
+            &Operator::new(&scene, &grid, Par::Seq).unwrap()
+        ));
+        check_against_dense(&scene, &grid, 1e-13);
+    }
+
+    #[test]
+    fn factored_product_equals_the_dense_product_of_the_interpolated_table() {
+        // The factored part against the dense spectra of the same (interpolated)
+        // table: equal but for rounding. Diagonal and row sums bit for bit.
+        let mut thin = Scene::table1(Face::Sliding, 0.0);
+        thin.alpha = 1.2;
+        let off = crate::grid::Rectangle {
+            x_lo: -0.2,
+            x_hi: 0.3,
+            y_half: 0.25,
+        };
+        for (scene, grid) in [
+            (
+                Scene::table1(Face::Clamped, 0.0),
+                Grid::new(0.5, 1.0 / 64.0).unwrap(),
+            ),
+            (
+                Scene::table1(Face::Free, 0.0),
+                Grid::new(0.5, 1.0 / 64.0).unwrap(),
+            ),
+            (thin, Grid::on(&off, 1.0 / 128.0).unwrap()),
+        ] {
+            let op = Operator::new(&scene, &grid, Par::Seq).unwrap();
+            assert!(is_low_rank(&op), "{:?}", scene.face);
+            let w = Wedge::new(scene.alpha, scene.nu, scene.face).unwrap();
+            let radii: Vec<f64> = grid.x.iter().map(|x| scene.lam + x).collect();
+            let dz: Vec<f64> = (0..grid.ny).map(|m| m as f64 * grid.h).collect();
+            let KStarGrid::Chebyshev(c) = w.k_star_grid_factored(&radii, &dz, Par::Seq).unwrap()
+            else {
+                panic!("the proxy applies on {} radii", radii.len());
+            };
+            let mut dense = op.clone();
+            let part = KStarPart::dense(c.to_table(Par::Seq), &op.cr, &grid, &op.fy, Par::Seq);
+            dense.kstar = Some(Arc::new(part));
+            dense.cr_hat = Vec::new();
+            dense.norm_inf = dense.row_sum_max(Par::Seq);
+            assert_eq!(op.norm_inf().to_bits(), dense.norm_inf().to_bits());
+            for p in 0..grid.nx {
+                assert_eq!(op.diag(p).to_bits(), dense.diag(p).to_bits());
+            }
+            let n = grid.len();
+            // a full vector, and one with zero columns (the skipped lanes)
+            let full: Vec<f64> = (0..n).map(|p| ((p * 7 % 13) as f64 - 5.0) / 4.0).collect();
+            let patch: Vec<f64> = (0..n)
+                .map(|p| {
+                    if (9..30).contains(&(p % grid.nx)) {
+                        full[p]
+                    } else {
+                        0.0
+                    }
+                })
+                .collect();
+            let mut worst: f64 = 0.0;
+            for q in [full, patch] {
+                let (a, b) = (op.mul(&q, Par::Seq), dense.mul(&q, Par::Seq));
+                let scale = op.norm_inf() * q.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+                let err = a
+                    .iter()
+                    .zip(&b)
+                    .fold(0.0f64, |m, (x, y)| m.max((x - y).abs()));
+                worst = worst.max(err / scale);
+                assert_eq!(op.mul(&q, Par::Rayon), a);
+            }
+            assert!(worst < 1e-13, "{:?}: {worst:e}", scene.face);
+            for (p, s) in [(0, 1), (3, 5 * grid.nx + 40), (17 * grid.nx + 2, 60)] {
+                let (a, b) = (op.entry(p, s), dense.entry(p, s));
+                assert!((a - b).abs() <= 1e-13 * b.abs(), "{p} {s}: {a} vs {b}");
+            }
+            // assembly on rayon: the same part
+            let par = Operator::new(&scene, &grid, Par::Rayon).unwrap();
+            let q: Vec<f64> = (0..n).map(|p| (p % 5) as f64).collect();
+            assert_eq!(par.mul(&q, Par::Seq), op.mul(&q, Par::Seq));
+            assert_eq!(par.norm_inf().to_bits(), op.norm_inf().to_bits());
+        }
     }
 
     #[test]

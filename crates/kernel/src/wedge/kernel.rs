@@ -314,6 +314,31 @@ impl Wedge {
     /// `K_*` on a grid: every pair of radii `(radii[i], radii[j])` and every
     /// `dz[l]`. This is what the contact solver assembles from.
     pub fn k_star_grid(&self, radii: &[f64], dz: &[f64], par: Par) -> Result<KStarTable> {
+        Ok(match self.k_star_grid_factored(radii, dz, par)? {
+            KStarGrid::Dense(t) => t,
+            KStarGrid::Chebyshev(c) => c.to_table(par),
+        })
+    }
+
+    /// [`Wedge::k_star_grid`] in the form it is computed: on grids with many
+    /// radii `K_*` is evaluated at Chebyshev radii only (error checked, as
+    /// for the table) and kept factored, `L D_l L^T` per `dz[l]`; elsewhere
+    /// the dense table. [`ChebyshevTable::to_table`] gives `k_star_grid`'s
+    /// values bit for bit.
+    ///
+    /// ```
+    /// use wedgecontact_kernel::wedge::{Face, KStarGrid, Wedge};
+    /// use wedgecontact_kernel::Par;
+    /// let w = Wedge::new(1.4, 0.3, Face::Clamped).unwrap();
+    /// let radii: Vec<f64> = (0..65).map(|i| 0.5 + i as f64 / 64.0).collect();
+    /// let dz = [0.0, 0.25];
+    /// let KStarGrid::Chebyshev(c) = w.k_star_grid_factored(&radii, &dz, Par::Seq).unwrap() else {
+    ///     panic!("65 radii away from the edge: the proxy applies");
+    /// };
+    /// assert_eq!(c.degree(), 32);
+    /// assert_eq!(c.to_table(Par::Seq), w.k_star_grid(&radii, &dz, Par::Seq).unwrap());
+    /// ```
+    pub fn k_star_grid_factored(&self, radii: &[f64], dz: &[f64], par: Par) -> Result<KStarGrid> {
         for &r in radii {
             check("r", r, "finite and > 0", |v| v > 0.0)?;
         }
@@ -321,20 +346,25 @@ impl Wedge {
             check("dz", d, "finite", |_| true)?;
         }
         let general = matches!(self.route, Route::General { .. });
-        let values = if general && radii.len() > proxy::MIN_RADII && !dz.is_empty() {
+        if general && radii.len() > proxy::MIN_RADII && !dz.is_empty() {
             // Many radial nodes: K_* is smooth in r and x away from the edge, so
             // evaluate it at Chebyshev radii only and interpolate (error checked).
             let tol = self.options.tol;
-            proxy::radial_chebyshev(radii, tol, par, |nodes| self.direct_grid(nodes, dz, par))
-                .unwrap_or_else(|| self.direct_grid(radii, dz, par))
-        } else {
-            self.direct_grid(radii, dz, par)
-        };
-        Ok(KStarTable {
+            if let Some(proxy) =
+                proxy::radial_chebyshev(radii, tol, |nodes| self.direct_grid(nodes, dz, par))
+            {
+                return Ok(KStarGrid::Chebyshev(ChebyshevTable {
+                    radii: radii.to_vec(),
+                    dz: dz.to_vec(),
+                    proxy,
+                }));
+            }
+        }
+        Ok(KStarGrid::Dense(KStarTable {
             radii: radii.to_vec(),
             dz: dz.to_vec(),
-            values,
-        })
+            values: self.direct_grid(radii, dz, par),
+        }))
     }
 }
 
@@ -568,6 +598,67 @@ pub struct KStarTable {
     pub dz: Vec<f64>,
     /// Values, index `(i * radii.len() + j) * dz.len() + l`.
     pub values: Vec<f64>,
+}
+
+/// `K_*` on a grid as [`Wedge::k_star_grid_factored`] computed it.
+#[derive(Debug, Clone, PartialEq)]
+pub enum KStarGrid {
+    /// Every value evaluated directly.
+    Dense(KStarTable),
+    /// The radial Chebyshev proxy, `L D_l L^T` per `dz[l]`.
+    Chebyshev(ChebyshevTable),
+}
+
+/// `K_*(radii[a], radii[b], dz[l]) = sum_pq L_p(radii[a]) D_l[p][q]
+/// L_q(radii[b])`: `D_l` the values at `n` Chebyshev radii, `L` the
+/// barycentric Lagrange basis.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ChebyshevTable {
+    /// Radial nodes of the grid (distances from the edge).
+    pub radii: Vec<f64>,
+    /// Offsets along the edge.
+    pub dz: Vec<f64>,
+    proxy: proxy::Proxy,
+}
+
+impl ChebyshevTable {
+    /// Number `n` of Chebyshev radii.
+    pub fn degree(&self) -> usize {
+        self.proxy.nodes.len()
+    }
+
+    /// The Chebyshev radii.
+    pub fn nodes(&self) -> &[f64] {
+        &self.proxy.nodes
+    }
+
+    /// `L_p(radii[a])` at `a n + p` (a row is exactly a unit vector where
+    /// `radii[a]` is a node).
+    pub fn lagrange(&self) -> &[f64] {
+        &self.proxy.lagrange
+    }
+
+    /// `D_l[p][q] = K_*(nodes[p], nodes[q], dz[l])` at `(p n + q) dz.len() + l`.
+    pub fn values(&self) -> &[f64] {
+        &self.proxy.values
+    }
+
+    /// Add row `a` of the interpolated table, `K_*(radii[a], radii[b], dz[l])`
+    /// at `b dz.len() + l`, to `row` (length `radii.len() dz.len()`, zeroed by
+    /// the caller): bit for bit the values of [`ChebyshevTable::to_table`].
+    pub fn add_row(&self, a: usize, row: &mut [f64]) {
+        assert_eq!(row.len(), self.radii.len() * self.dz.len());
+        self.proxy.add_row(a, row);
+    }
+
+    /// The interpolated table; `Par::Seq` and `Par::Rayon` agree exactly.
+    pub fn to_table(&self, par: Par) -> KStarTable {
+        KStarTable {
+            radii: self.radii.clone(),
+            dz: self.dz.clone(),
+            values: self.proxy.interpolate(par),
+        }
+    }
 }
 
 impl KStarTable {

@@ -12,4 +12,7 @@ mod proxy;
 mod sgrid;
 
 pub use face::Face;
-pub use kernel::{check_wedge, KStarTable, Wedge, WedgeOptions, ALPHA_MIN, FREE_ALPHA_MIN};
+pub use kernel::{
+    check_wedge, ChebyshevTable, KStarGrid, KStarTable, Wedge, WedgeOptions, ALPHA_MIN,
+    FREE_ALPHA_MIN,
+};

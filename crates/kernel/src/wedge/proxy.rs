@@ -70,15 +70,14 @@ fn tail(d: &[f64], n: usize, m: usize) -> f64 {
     worst
 }
 
-/// Values at all `(radii[a], radii[b], dz[l])` (layout `(a n + b) m + l`) from
-/// `direct(cheb_radii)`, which returns the same layout on the Chebyshev radii.
-/// `None` when no degree up to 64 reaches `tol` relative to `1/(r + x)`.
+/// The proxy on the Chebyshev radii, `None` when no degree up to 64 reaches
+/// `tol` relative to `1/(r + x)`: `direct(cheb_radii)` returns the values on
+/// the Chebyshev radii in the layout `(p n + q) m + l`.
 pub(crate) fn radial_chebyshev(
     radii: &[f64],
     tol: f64,
-    par: Par,
     direct: impl Fn(&[f64]) -> Vec<f64>,
-) -> Option<Vec<f64>> {
+) -> Option<Proxy> {
     let lo = radii.iter().cloned().fold(f64::INFINITY, f64::min);
     let hi = radii.iter().cloned().fold(0.0, f64::max);
     let nr = radii.len();
@@ -90,47 +89,72 @@ pub(crate) fn radial_chebyshev(
         let d = direct(&x);
         let m = d.len() / (n * n);
         if tail(&d, n, m) < 0.1 * tol / (2.0 * hi) {
-            let l: Vec<Vec<f64>> = radii.iter().map(|&r| lagrange(r, &x, &w)).collect();
-            return Some(interpolate(&d, &l, n, m, par));
+            let lagrange = radii.iter().flat_map(|&r| lagrange(r, &x, &w)).collect();
+            return Some(Proxy {
+                nodes: x,
+                lagrange,
+                values: d,
+            });
         }
         n *= 2;
     }
     None
 }
 
-/// `sum_p sum_q L[a][p] L[b][q] d[p][q][l]`, separably.
-fn interpolate(d: &[f64], l: &[Vec<f64>], n: usize, m: usize, par: Par) -> Vec<f64> {
-    let nr = l.len();
-    // e[a][q][l] = sum_p L[a][p] d[p][q][l]
-    let first = |a: usize| -> Vec<f64> {
+/// `K_*` on a grid as the radial proxy holds it: the values at `n` Chebyshev
+/// radii and the Lagrange basis at the grid's radii; the table is
+/// `L D_l L^T` per `dz[l]`.
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) struct Proxy {
+    pub(crate) nodes: Vec<f64>,
+    /// `L_p(radii[a])` at `a n + p`.
+    pub(crate) lagrange: Vec<f64>,
+    /// `K_*(nodes[p], nodes[q], dz[l])` at `(p n + q) m + l`.
+    pub(crate) values: Vec<f64>,
+}
+
+impl Proxy {
+    /// Number of dz offsets.
+    fn m(&self) -> usize {
+        self.values.len() / (self.nodes.len() * self.nodes.len())
+    }
+
+    /// Row `a` of the interpolated table: `sum_p sum_q L[a][p] L[b][q]
+    /// d[p][q][l]` at `b m + l`, added to `row` (zeroed by the caller),
+    /// separably (first over `p`, then over `q`).
+    pub(crate) fn add_row(&self, a: usize, row: &mut [f64]) {
+        let (n, m) = (self.nodes.len(), self.m());
+        let (d, l) = (&self.values, &self.lagrange);
+        // e[q][l] = sum_p L[a][p] d[p][q][l]
         let mut e = vec![0.0; n * m];
-        for (p, &lp) in l[a].iter().enumerate() {
+        for (p, &lp) in l[a * n..(a + 1) * n].iter().enumerate() {
             for (ev, dv) in e.iter_mut().zip(&d[p * n * m..(p + 1) * n * m]) {
                 *ev += lp * dv;
             }
         }
-        e
-    };
-    let second = |a: usize, row: &mut [f64]| {
-        let e = first(a);
         for (b, out) in row.chunks_mut(m).enumerate() {
-            for (q, &lq) in l[b].iter().enumerate() {
+            for (q, &lq) in l[b * n..(b + 1) * n].iter().enumerate() {
                 for (o, ev) in out.iter_mut().zip(&e[q * m..(q + 1) * m]) {
                     *o += lq * ev;
                 }
             }
         }
-    };
-    let mut values = vec![0.0; nr * nr * m];
-    match par {
-        Par::Seq => values
-            .chunks_mut(nr * m)
-            .enumerate()
-            .for_each(|(a, row)| second(a, row)),
-        Par::Rayon => values
-            .par_chunks_mut(nr * m)
-            .enumerate()
-            .for_each(|(a, row)| second(a, row)),
     }
-    values
+
+    /// The whole interpolated table, layout `(a nr + b) m + l`.
+    pub(crate) fn interpolate(&self, par: Par) -> Vec<f64> {
+        let (nr, m) = (self.lagrange.len() / self.nodes.len(), self.m());
+        let mut values = vec![0.0; nr * nr * m];
+        match par {
+            Par::Seq => values
+                .chunks_mut(nr * m)
+                .enumerate()
+                .for_each(|(a, row)| self.add_row(a, row)),
+            Par::Rayon => values
+                .par_chunks_mut(nr * m)
+                .enumerate()
+                .for_each(|(a, row)| self.add_row(a, row)),
+        }
+        values
+    }
 }
