@@ -1,7 +1,8 @@
 //! The influence operator: one matvec `C q` and the assembly of `C`
 //! (`C_R` and its 2-D spectrum; the half-space, so no `K_*` table is timed),
 //! on the Table 1 rectangle `|x| <= 0.5, |y| <= 1` at `h = 1/32 ... 1/256`;
-//! and the matvec of the bare clamped Table 1 scene (with its `K_*` part).
+//! and the matvec of the bare clamped Table 1 scene (with its `K_*` part:
+//! dense blocks at `h = 1/32`, the factored Chebyshev form from `h = 1/64`).
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
 use wedgecontact_solver::grid::Grid;
@@ -20,7 +21,7 @@ fn matvec(c: &mut Criterion) {
         c,
         "operator_apply_clamped",
         Scene::table1(Face::Clamped, 0.0),
-        &[64, 128],
+        &[32, 64, 128, 256],
     );
 }
 

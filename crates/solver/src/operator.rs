@@ -28,6 +28,8 @@
 //! The spectra of `q` are stored frequency-major so each product runs over
 //! contiguous memory.
 
+use faer::linalg::matmul::matmul;
+use faer::{Accum, MatMut, MatRef};
 use rayon::prelude::*;
 use std::sync::Arc;
 use std::time::Instant;
@@ -157,42 +159,73 @@ impl KStarPart {
     }
 
     /// Keep the proxy's factors and the spectra of `h^2 D_m[p][q]` along y.
-    /// The diagonal and the row sums come from the interpolated table, one
-    /// line at a time (bit for bit the dense part's).
+    /// The row sums need the interpolated table, one line at a time by two
+    /// matrix products (serial each, so the bits do not depend on the
+    /// threads); the diagonal is summed in the kernel's order (bit for bit
+    /// the dense part's).
     fn low_rank(c: ChebyshevTable, cr: &[f64], grid: &Grid, fy: &Fft, par: Par) -> KStarPart {
         let (nx, ny, h2) = (grid.nx, grid.ny, grid.h * grid.h);
         debug_assert_eq!((c.radii.len(), c.dz.len()), (nx, ny));
         let (n, l) = (c.degree(), fy.len());
-        // Line i: the diagonal entry, then the block row sums [m].
-        let mut abs_sums = vec![0.0; nx * ny];
-        let mut diag = vec![0.0; nx];
-        let line = |row: &mut Vec<f64>, i: usize, d: &mut f64, sums: &mut [f64]| {
-            row.fill(0.0);
-            c.add_row(i, row);
-            *d = cr[0] + h2 * row[i * ny];
+        let (lag, d) = (c.lagrange(), c.values());
+        let diag: Vec<f64> = (0..nx)
+            .map(|i| {
+                let li = &lag[i * n..(i + 1) * n];
+                let mut e = vec![0.0; n];
+                for (p, &lp) in li.iter().enumerate() {
+                    for (q, eq) in e.iter_mut().enumerate() {
+                        *eq += lp * d[(p * n + q) * ny];
+                    }
+                }
+                let mut k = 0.0;
+                for (lq, eq) in li.iter().zip(&e) {
+                    k += lq * eq;
+                }
+                cr[0] + h2 * k
+            })
+            .collect();
+        // Line i: e[q][m] = sum_p L[i][p] D_m[p][q], then the block row
+        // K[k][m] = sum_q L[k][q] e[q][m] and its sums over k.
+        let lmat = MatRef::from_row_major_slice(lag, nx, n);
+        let line = |(e, row): &mut (Vec<f64>, Vec<f64>), i: usize, sums: &mut [f64]| {
+            matmul(
+                MatMut::from_row_major_slice_mut(e, 1, n * ny),
+                Accum::Replace,
+                MatRef::from_row_major_slice(&lag[i * n..(i + 1) * n], 1, n),
+                MatRef::from_row_major_slice(d, n, n * ny),
+                1.0,
+                faer::Par::Seq,
+            );
+            matmul(
+                MatMut::from_row_major_slice_mut(row, nx, ny),
+                Accum::Replace,
+                lmat,
+                MatRef::from_row_major_slice(e, n, ny),
+                1.0,
+                faer::Par::Seq,
+            );
             for k in 0..nx {
                 for m in 0..ny {
                     sums[m] += (cr[m * nx + i.abs_diff(k)] + h2 * row[k * ny + m]).abs();
                 }
             }
         };
-        let init = || vec![0.0; nx * ny];
+        let mut abs_sums = vec![0.0; nx * ny];
+        let init = || (vec![0.0; n * ny], vec![0.0; nx * ny]);
         match par {
             Par::Seq => {
-                let mut row = init();
-                diag.iter_mut()
-                    .zip(abs_sums.chunks_mut(ny))
+                let mut w = init();
+                abs_sums
+                    .chunks_mut(ny)
                     .enumerate()
-                    .for_each(|(i, (d, sums))| line(&mut row, i, d, sums));
+                    .for_each(|(i, sums)| line(&mut w, i, sums));
             }
-            Par::Rayon => diag
-                .par_iter_mut()
-                .zip(abs_sums.par_chunks_mut(ny))
+            Par::Rayon => abs_sums
+                .par_chunks_mut(ny)
                 .enumerate()
-                .for_each_init(init, |row, (i, (d, sums))| line(row, i, d, sums)),
+                .for_each_init(init, |w, (i, sums)| line(w, i, sums)),
         }
         // Spectra per pair (p, q), [pq][f], then frequency-major [f][pq].
-        let d = c.values();
         let mut spec = vec![0.0; n * n * ny];
         chunks_fft(par, fy, &mut spec, ny, |w, pq, out| {
             let row = &d[pq * ny..(pq + 1) * ny];
@@ -882,7 +915,7 @@ mod tests {
     #[test]
     fn factored_product_equals_the_dense_product_of_the_interpolated_table() {
         // The factored part against the dense spectra of the same (interpolated)
-        // table: equal but for rounding. Diagonal and row sums bit for bit.
+        // table: equal but for rounding; the diagonal bit for bit.
         let mut thin = Scene::table1(Face::Sliding, 0.0);
         thin.alpha = 1.2;
         let off = crate::grid::Rectangle {
@@ -915,7 +948,8 @@ mod tests {
             dense.kstar = Some(Arc::new(part));
             dense.cr_hat = Vec::new();
             dense.norm_inf = dense.row_sum_max(Par::Seq);
-            assert_eq!(op.norm_inf().to_bits(), dense.norm_inf().to_bits());
+            let norm = (op.norm_inf() - dense.norm_inf()).abs() / dense.norm_inf();
+            assert!(norm < 1e-14, "{norm:e}");
             for p in 0..grid.nx {
                 assert_eq!(op.diag(p).to_bits(), dense.diag(p).to_bits());
             }
