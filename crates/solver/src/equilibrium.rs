@@ -157,8 +157,47 @@ impl Inner<'_> {
         })
     }
 
-    /// `delta` with `P(delta) = force` at fixed `gamma`: regula falsi
-    /// (Illinois) on `P^(2/3) - force^(2/3)`, nearly linear in `delta` (Hertz).
+    /// [`Self::eval`] from the start `q0`; when that fails to converge (a
+    /// start far from the solution can leave coated Newton stagnant), again
+    /// from the method's own cold start. A failed run is never returned, and
+    /// its iterations are counted.
+    fn eval_or_cold(&mut self, delta: f64, gamma: f64, q0: Option<&[f64]>) -> Result<Eval> {
+        match self.eval(delta, gamma, q0) {
+            Err(SolverError::Convergence { iterations, .. }) if q0.is_some() => {
+                self.iterations += iterations;
+                self.eval(delta, gamma, None)
+            }
+            other => other,
+        }
+    }
+
+    /// Whether `P(delta)` is a Hertz power law, `P ~ (delta - dc)^(3/2)`: a
+    /// bare paraboloid (the half-space exactly, the wedge to leading order).
+    /// Coated scenes (`q ~ (g / A)^(1/beta)` for a soft coating) and other
+    /// punch shapes follow no such law.
+    fn hertzian(&self) -> bool {
+        self.scene.compliance <= 0.0
+            && self
+                .scene
+                .punch
+                .as_ref()
+                .is_none_or(|p| matches!(p, crate::punch::Profile::Paraboloid { .. }))
+    }
+
+    /// `delta` with `P(delta) = force` at fixed `gamma`: a root of
+    /// `phi = P^(2/3) - force^(2/3)`, always inside a bracket `lo < delta <
+    /// hi` (`lo` starts at the first contact `dc`, where `P = 0`). Each step is
+    /// the secant through the last two points when it falls inside the bracket,
+    /// else Illinois regula falsi. Before an upper end is known, the secant
+    /// from `dc` is the Hertz step (`phi` is linear in `delta` for `P ~ (delta
+    /// - dc)^(3/2)`); where that law does not hold ([`Self::hertzian`]) the
+    /// step at most doubles `delta - dc`.
+    ///
+    /// Warm starts: for a Hertzian scene, `q` extrapolated linearly in `delta`
+    /// from the last two solves (on a fixed contact set `q` is affine in
+    /// `delta`), or scaled by `sqrt((delta - dc) / (delta_b - dc))` from one;
+    /// otherwise the last solve's `q`. A warm start that fails falls back to a
+    /// cold start ([`Self::eval_or_cold`]).
     fn delta_for_force(
         &mut self,
         force: f64,
@@ -166,57 +205,92 @@ impl Inner<'_> {
         guess: Option<f64>,
         q0: Option<&[f64]>,
     ) -> Result<(f64, Eval)> {
-        let phi = |p: f64| p.powf(2.0 / 3.0) - force.powf(2.0 / 3.0);
+        let target = force.powf(2.0 / 3.0);
+        let phi = |p: f64| p.powf(2.0 / 3.0) - target;
         let done = |p: f64| (p / force - 1.0).abs() <= FORCE_TOL;
+        let hertz = self.hertzian();
         // Contact starts at delta = dc: below it P = 0 exactly.
         let g0 = self.gap(0.0, gamma);
         let dc = -self.problem(&g0).g_max();
-        let (mut lo, mut flo) = (dc, phi(0.0));
-        let mut step = guess.map_or(0.05, |d| (d - dc).max(1e-6));
-        let mut warm = q0.map(|q| q.to_vec());
-        let (mut hi, mut fhi, mut best);
-        let mut tries = 0;
-        loop {
-            let d = dc + step;
-            let e = self.eval(d, gamma, warm.as_deref())?;
+        // Bracket ends (delta, phi): phi(lo) < 0 < phi(hi).
+        let mut lo: (f64, f64) = (dc, phi(0.0));
+        let mut hi: Option<(f64, f64)> = None;
+        // Illinois: which end moved last (-1 lo, 1 hi).
+        let mut side = 0;
+        // The last two solves (delta, phi, q), newest last.
+        let mut prev: Option<(f64, f64, Vec<f64>)> = None;
+        let mut last: Option<(f64, f64, Vec<f64>)> = None;
+        let mut d = dc + guess.map_or(0.05, |g| (g - dc).max(1e-6));
+        for _ in 0..MAX_OUTER {
+            let warm: Option<Vec<f64>> = match (&prev, &last) {
+                (Some((da, _, qa)), Some((db, _, qb))) if hertz && db != da => {
+                    let t = (d - db) / (db - da);
+                    Some(
+                        qa.iter()
+                            .zip(qb)
+                            .map(|(a, b)| (b + t * (b - a)).max(0.0))
+                            .collect(),
+                    )
+                }
+                (_, Some((db, _, qb))) if hertz => {
+                    let s = ((d - dc) / (db - dc)).max(0.0).sqrt();
+                    Some(qb.iter().map(|b| s * b).collect())
+                }
+                (_, Some((_, _, qb))) => Some(qb.clone()),
+                _ => q0.map(<[f64]>::to_vec),
+            };
+            let e = self.eval_or_cold(d, gamma, warm.as_deref())?;
+            let f = phi(e.force);
             if done(e.force) {
                 return Ok((d, e));
             }
-            let f = phi(e.force);
-            warm = Some(e.q.clone());
-            if f > 0.0 {
-                (hi, fhi, best) = (d, f, e);
-                break;
-            }
-            (lo, flo) = (d, f);
-            step *= 2.0;
-            tries += 1;
-            if tries > 60 {
-                return Err(self.outer_failure("delta", tries));
-            }
-        }
-        let mut side = 0;
-        for _ in 0..MAX_OUTER {
-            let d = lo - flo * (hi - lo) / (fhi - flo);
-            let e = self.eval(d, gamma, Some(&best.q))?;
-            let f = phi(e.force);
-            if done(e.force) || hi - lo <= 1e-15 * hi.abs().max(lo.abs()) {
-                return Ok((d, e));
-            }
             if f < 0.0 {
-                (lo, flo) = (d, f);
                 if side == -1 {
-                    fhi *= 0.5;
+                    if let Some(h) = hi.as_mut() {
+                        h.1 *= 0.5;
+                    }
                 }
-                side = -1;
+                (lo, side) = ((d, f), -1);
             } else {
-                (hi, fhi) = (d, f);
                 if side == 1 {
-                    flo *= 0.5;
+                    lo.1 *= 0.5;
                 }
-                side = 1;
+                (hi, side) = (Some((d, f)), 1);
             }
-            best = e;
+            if let Some((dh, _)) = hi {
+                if dh - lo.0 <= 1e-15 * dh.abs().max(lo.0.abs()) {
+                    return Ok((d, e));
+                }
+            }
+            prev = last.take();
+            last = Some((d, f, e.q));
+            let secant = match (&prev, &last) {
+                (Some((da, fa, _)), Some((db, fb, _))) if fb != fa => {
+                    db - fb * (db - da) / (fb - fa)
+                }
+                // One point in contact: the secant from (dc, -force^(2/3)).
+                (_, Some((db, fb, _))) if e.force > 0.0 => dc + (db - dc) * target / (fb + target),
+                _ => f64::NAN,
+            };
+            d = match hi {
+                Some((dh, fh)) => {
+                    if secant.is_finite() && secant > lo.0 && secant < dh {
+                        secant
+                    } else {
+                        lo.0 - lo.1 * (dh - lo.0) / (fh - lo.1)
+                    }
+                }
+                // No upper end yet: move up, by the secant if it does (at
+                // most doubling delta - dc unless Hertzian), else doubling.
+                None => {
+                    let double = dc + 2.0 * (d - dc);
+                    if secant.is_finite() && secant > d && (hertz || secant < double) {
+                        secant
+                    } else {
+                        double
+                    }
+                }
+            };
         }
         Err(self.outer_failure("delta", MAX_OUTER))
     }
