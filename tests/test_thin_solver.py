@@ -98,8 +98,12 @@ def test_curve_increases_with_delta(face: str, alpha: float, compliance: float, 
     assert np.all(np.diff(c.force) > 0), c.force
     # The contact size is counted in whole nodes: it cannot shrink.
     assert np.all(np.diff(c.contact_size[:, 1]) >= 0), c.contact_size
-    # The middle point is the single solve at DELTA, bit for bit.
-    assert c.force[1] == _reference(face, alpha, compliance, h).force
+    # The middle point is the single solve at DELTA: to within the iteration's
+    # tolerance from the previous point's warm start, bit for bit from scratch.
+    ref = _reference(face, alpha, compliance, h).force
+    assert c.force[1] == pytest.approx(ref, rel=1e-9)
+    cold = wc.curve(_scene(face, alpha, compliance), deltas=deltas[:2], h=h, warm=False)
+    assert cold.force[1] == ref
 
 
 @pytest.mark.parametrize("face,alpha,compliance,h", THIN)

@@ -110,7 +110,11 @@ def test_curve_displacement_and_force():
     assert c.units == "dimensionless" and len(c) == 2
     assert c.force[1] > c.force[0] > 0
     assert c.contact_size.shape == (2, 2) and (c.contact_size[1] >= c.contact_size[0]).all()
-    assert c.force[1] == wc.solve(scene.replace(delta=0.05), h=0.125).force
+    single = wc.solve(scene.replace(delta=0.05), h=0.125)
+    # Each point warm-starts from the previous one: the same solution to within
+    # the iteration's tolerance; from scratch (warm=False), bit for bit.
+    assert c.force[1] == pytest.approx(single.force, rel=1e-9)
+    assert wc.curve(scene, deltas=[0.02, 0.05], h=0.125, warm=False).force[1] == single.force
     f = wc.curve(scene, forces=c.force, h=0.125)
     np.testing.assert_allclose(f.delta, [0.02, 0.05], rtol=1e-3)
     fig = c.plot()

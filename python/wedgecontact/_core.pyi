@@ -133,6 +133,19 @@ def solve(
 ) -> Solution:
     """Solve with the GIL released; Ctrl-C raises KeyboardInterrupt."""
 
+def curve(
+    scenes: List[Scene],
+    warm: bool = True,
+    tol: float = 1e-4,
+    h: Optional[float] = None,
+    method: Union[Method, str, None] = None,
+    max_iter: Optional[int] = None,
+    kernel_tol: Optional[float] = None,
+    domain: Union[Domain, str, None] = None,
+) -> Tuple[List[Solution], Optional[Exception]]:
+    """Solve in order, each warm-started from the previous when ``warm``: the
+    solutions before the first failure, and that failure (None if none)."""
+
 def table1(
     tol: float = 1e-4,
     h: Optional[float] = None,

@@ -10,7 +10,6 @@ from numpy.typing import ArrayLike, NDArray
 
 from ._arrays import as_real_array
 from ._scene import SceneLike
-from ._solver import solve
 
 __all__ = ["Curve", "curve"]
 
@@ -47,15 +46,20 @@ def curve(
     scene: SceneLike,
     deltas: Optional[ArrayLike] = None,
     forces: Optional[ArrayLike] = None,
+    warm: bool = True,
     **solve_kwargs: Any,
 ) -> Curve:
     """Solve ``scene`` for each indentation in ``deltas`` (or each force in
     ``forces``, force control), in the scene's units: dimensionless for a
     :class:`Scene`, SI (m, N) for a :class:`PhysicalScene`.
 
-    The points are solved one after the other (the solver has no warm start);
+    The points are solved one after the other. With ``warm`` (the default)
+    each grid of a point starts from the previous point's pressure on the grid
+    of the same ``h`` (interpolated when the rectangle differs) and, under
+    force control, from its indentation: fewer iterations, and results that
+    meet the same tolerances as ``warm=False`` (each point from scratch).
     ``solve_kwargs`` go to :func:`wedgecontact.solve` (``tol``, ``h``, ``method``,
-    ``max_iter``, ``domain``): each point gets its own rectangle.
+    ``max_iter``, ``kernel_tol``, ``domain``): each point gets its own rectangle.
     """
     if (deltas is None) == (forces is None):
         raise ValueError("give exactly one of deltas and forces")
@@ -67,15 +71,13 @@ def curve(
         raise ValueError(f"{name} is empty")
     if not isinstance(scene, SceneLike):
         raise TypeError(f"scene must be a Scene or PhysicalScene, got {type(scene).__name__}")
-    sols = [
-        solve(
-            scene.with_load(delta=float(v))
-            if deltas is not None
-            else scene.with_load(force=float(v)),
-            **solve_kwargs,
-        )
+    if not isinstance(warm, bool):
+        raise TypeError(f"warm must be a bool, got {type(warm).__name__}")
+    scenes = [
+        scene.with_load(delta=float(v)) if deltas is not None else scene.with_load(force=float(v))
         for v in loads
     ]
+    sols = scene._solve_curve(scenes, warm, **solve_kwargs)
     per_point = {
         f.name: np.array([getattr(s, f.name) for s in sols], dtype=float)
         for f in dataclasses.fields(Curve)

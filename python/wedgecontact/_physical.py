@@ -200,6 +200,18 @@ class PhysicalScene:
             raise
         return PhysicalSolution(self, sol)
 
+    def _solve_curve(self, scenes: List[Any], warm: bool, **solve_kwargs: Any) -> List[Any]:
+        """:meth:`Scene._solve_curve` on the dimensionless scenes, in SI units."""
+        dims = [s.to_scene() for s in scenes]
+        try:
+            sols = self.to_scene()._solve_curve(dims, warm, **solve_kwargs)
+        except ToleranceError as e:
+            if isinstance(e.best, Solution):
+                at = [k for k, d in enumerate(dims) if d is e.best.scene]
+                e.best = PhysicalSolution(scenes[at[0]] if at else self, e.best)
+            raise
+        return [PhysicalSolution(s, sol) for s, sol in zip(scenes, sols)]
+
     @property
     def force_control(self) -> bool:
         """True when the force ``P`` is given (``delta`` is then an unknown)."""

@@ -39,6 +39,10 @@ class SceneLike(Protocol):
     ) -> SceneLike:
         """A copy under displacement control at ``delta`` or force control at ``force``."""
 
+    def _solve_curve(self, scenes: List[Any], warm: bool, **solve_kwargs: Any) -> List[Any]:
+        """Solve ``scenes`` (copies of this scene at other loads) in order, each
+        warm-started from the previous one when ``warm`` (for :func:`wedgecontact.curve`)."""
+
     def _fit_coating(
         self, deltas: Any, forces: Any, fit: List[str], weights: Any, tol: float, h: Any
     ) -> Tuple[Dict[str, Any], Dict[str, Any], SceneLike]:

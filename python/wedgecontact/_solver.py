@@ -162,21 +162,28 @@ class Scene:
         domain: DomainArg = "auto",
     ) -> "Solution":
         """Solve (see :func:`wedgecontact.solve`)."""
-        tol, h, method, domain = _check_options(tol, h, method, domain)
-        if max_iter is not None and (isinstance(max_iter, bool) or not isinstance(max_iter, int)):
-            raise TypeError(f"max_iter must be an int, got {type(max_iter).__name__}")
-        if max_iter is not None and max_iter < 1:
-            raise ValueError(f"invalid max_iter = {max_iter}: must be >= 1")
-        if kernel_tol is not None:
-            kernel_tol = as_real(kernel_tol, "kernel_tol")
+        opts = _check_solve_options(tol, h, method, max_iter, kernel_tol, domain)
         native = object.__getattribute__(self, "_native_scene")
         try:
-            raw = _core.solve(native, tol, h, method, max_iter, kernel_tol, domain)
+            raw = _core.solve(native, *opts)
         except ToleranceError as e:
             if isinstance(e.best, Solution) and e.best.scene is None:
                 e.best.scene = self
             raise
         return Solution(raw, self)
+
+    def _solve_curve(self, scenes: List[Any], warm: bool, **solve_kwargs: Any) -> List[Any]:
+        """Solve ``scenes`` (copies of this scene at other loads) in order, each
+        warm-started from the previous when ``warm`` (for :func:`wedgecontact.curve`)."""
+        opts = _check_solve_options(**solve_kwargs)
+        natives = [object.__getattribute__(s, "_native_scene") for s in scenes]
+        raws, err = _core.curve(natives, warm, *opts)
+        if err is not None:
+            best = getattr(err, "best", None)
+            if isinstance(err, ToleranceError) and isinstance(best, Solution):
+                best.scene = scenes[len(raws)]
+            raise err
+        return [Solution(raw, s) for raw, s in zip(raws, scenes)]
 
     def with_load(self, *, delta: Optional[float] = None, force: Optional[float] = None) -> "Scene":
         """A copy at indentation ``delta`` (displacement control) or at ``force``
@@ -382,6 +389,25 @@ def _check_options(tol: Any, h: Any, method: Any, domain: Any = "auto") -> tuple
     method = enum_name(method, "method", _core.Method)
     domain = enum_name(domain, "domain", _core.Domain)
     return tol, h, method, domain
+
+
+def _check_solve_options(
+    tol: Any = 1e-4,
+    h: Any = None,
+    method: Any = "auto",
+    max_iter: Any = None,
+    kernel_tol: Any = None,
+    domain: Any = "auto",
+) -> tuple:
+    """The options of :func:`solve`, checked, in ``_core.solve``'s order."""
+    tol, h, method, domain = _check_options(tol, h, method, domain)
+    if max_iter is not None and (isinstance(max_iter, bool) or not isinstance(max_iter, int)):
+        raise TypeError(f"max_iter must be an int, got {type(max_iter).__name__}")
+    if max_iter is not None and max_iter < 1:
+        raise ValueError(f"invalid max_iter = {max_iter}: must be >= 1")
+    if kernel_tol is not None:
+        kernel_tol = as_real(kernel_tol, "kernel_tol")
+    return tol, h, method, max_iter, kernel_tol, domain
 
 
 def solve(

@@ -28,6 +28,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<solver::PyScene>()?;
     m.add_class::<solver::PySolution>()?;
     m.add_function(wrap_pyfunction!(solver::py_solve, m)?)?;
+    m.add_function(wrap_pyfunction!(solver::py_curve, m)?)?;
     m.add_function(wrap_pyfunction!(solver::py_table1, m)?)?;
     enums::register(m)?;
     units::register(m)?;

@@ -10,7 +10,7 @@ use numpy::{PyArray1, PyReadonlyArray1};
 use pyo3::exceptions::{PyKeyboardInterrupt, PyRuntimeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
-use wedgecontact_solver::{solve, table1, Par, Scene, Solution, SolveOptions, SolverError};
+use wedgecontact_solver::{curve, solve, table1, Par, Scene, Solution, SolveOptions, SolverError};
 
 use crate::convert::{from_py, same_len, slice, to_numpy, to_py};
 use crate::enums::{domain_arg, method_arg};
@@ -270,6 +270,47 @@ pub fn py_solve(
         Ok(inner) => Ok(PySolution { inner }),
         Err(e) => Err(solver_err(py, e)),
     }
+}
+
+/// Solve `scenes` in order, each warm-started from the previous one when
+/// `warm` (`wedgecontact_solver::curve`): the solutions before the first
+/// failure, and that failure as an exception object (None when all solved).
+#[pyfunction(name = "curve")]
+#[pyo3(signature = (scenes, warm = true, tol = 1e-4, h = None, method = None, max_iter = None, kernel_tol = None, domain = None))]
+#[allow(clippy::too_many_arguments)]
+pub fn py_curve(
+    py: Python<'_>,
+    scenes: Vec<PyRef<'_, PyScene>>,
+    warm: bool,
+    tol: f64,
+    h: Option<f64>,
+    method: Option<&Bound<'_, PyAny>>,
+    max_iter: Option<usize>,
+    kernel_tol: Option<f64>,
+    domain: Option<&Bound<'_, PyAny>>,
+) -> PyResult<(Vec<PySolution>, Py<PyAny>)> {
+    let opts = options(tol, h, method, max_iter, kernel_tol, domain)?;
+    let scenes: Vec<Scene> = scenes.iter().map(|s| s.inner.clone()).collect();
+    let (sols, err) = run_cancellable(py, move |cancel| {
+        let opts = SolveOptions {
+            cancel: Some(cancel),
+            ..opts
+        };
+        let (sols, err) = curve(&scenes, &opts, warm);
+        match err {
+            Some(SolverError::Interrupted) => Err(SolverError::Interrupted),
+            err => Ok((sols, err)),
+        }
+    })?
+    .map_err(|e| solver_err(py, e))?;
+    let err = err.map_or_else(
+        || py.None(),
+        |e| solver_err(py, e).into_value(py).into_any(),
+    );
+    Ok((
+        sols.into_iter().map(|inner| PySolution { inner }).collect(),
+        err,
+    ))
 }
 
 /// Table 1 of the paper: one dict per row, ours beside the paper's.

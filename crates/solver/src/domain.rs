@@ -327,8 +327,19 @@ fn side_error(scene: &Scene, rect: &Rectangle, gs: &GridSolution) -> Option<Solv
 
 /// Solve `scene` on the rectangle `opts.domain` asks for.
 pub fn solve(scene: &Scene, opts: &SolveOptions) -> Result<Solution> {
+    solve_from(scene, opts, &[], &mut Vec::new())
+}
+
+/// [`solve`], warm-started from the grids `start` of an earlier solve and
+/// leaving its own grids in `levels` ([`refine::run_from`]).
+pub fn solve_from(
+    scene: &Scene,
+    opts: &SolveOptions,
+    start: &[GridSolution],
+    levels: &mut Vec<GridSolution>,
+) -> Result<Solution> {
     match opts.domain {
-        Domain::Fixed => given(scene, opts, Rectangle::paper(scene.eps)),
+        Domain::Fixed => given(scene, opts, Rectangle::paper(scene.eps), start, levels),
         Domain::Given(r) => {
             let ok = [r.x_lo, r.x_hi, r.y_half].iter().all(|v| v.is_finite())
                 && r.x_lo < r.x_hi
@@ -345,19 +356,35 @@ pub fn solve(scene: &Scene, opts: &SolveOptions) -> Result<Solution> {
                     ),
                 });
             }
-            given(scene, opts, r)
+            given(scene, opts, r, start, levels)
         }
-        Domain::Auto => auto(scene, opts),
+        Domain::Auto => auto(scene, opts, start, levels),
     }
 }
 
-fn given(scene: &Scene, opts: &SolveOptions, rect: Rectangle) -> Result<Solution> {
-    refine::run(scene, opts, &|h| Grid::on(&rect, h), &mut |gs| {
-        side_error(scene, &rect, gs).map_or(Ok(()), Err)
-    })
+fn given(
+    scene: &Scene,
+    opts: &SolveOptions,
+    rect: Rectangle,
+    start: &[GridSolution],
+    levels: &mut Vec<GridSolution>,
+) -> Result<Solution> {
+    refine::run_from(
+        scene,
+        opts,
+        &|h| Grid::on(&rect, h),
+        &mut |gs| side_error(scene, &rect, gs).map_or(Ok(()), Err),
+        start,
+        levels,
+    )
 }
 
-fn auto(scene: &Scene, opts: &SolveOptions) -> Result<Solution> {
+fn auto(
+    scene: &Scene,
+    opts: &SolveOptions,
+    seeds: &[GridSolution],
+    levels: &mut Vec<GridSolution>,
+) -> Result<Solution> {
     let a = Auto {
         scene,
         fallback: Rectangle::paper(scene.eps),
@@ -384,7 +411,7 @@ fn auto(scene: &Scene, opts: &SolveOptions) -> Result<Solution> {
     let region = || beyond.get().map_or(s0.get(), |b| b.union(&s0.get()));
     for _ in 0..MAX_PASSES {
         let mut again = false;
-        let result = refine::run(
+        let result = refine::run_from(
             scene,
             opts,
             &|h| Grid::on(&a.snap(region(), h), h),
@@ -417,6 +444,8 @@ fn auto(scene: &Scene, opts: &SolveOptions) -> Result<Solution> {
                     Ok(())
                 }
             },
+            seeds,
+            levels,
         );
         if !again {
             return result;

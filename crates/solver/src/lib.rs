@@ -146,6 +146,51 @@ impl SolveOptions {
 /// is only returned when no boundary node of it carries pressure
 /// ([`SolverError::Domain`] otherwise).
 pub fn solve(scene: &Scene, opts: &SolveOptions) -> Result<Solution> {
+    check(scene, opts)?;
+    domain::solve(scene, opts)
+}
+
+/// Solve `scenes` in order (the points of a force-indentation curve), as
+/// [`solve`] would each. With `warm`, each point's grids start from the
+/// previous point's grids of the same `h` ([`refine::run_from`]): the
+/// iteration starts nearer the solution and, under force control, the outer
+/// solve nearer its `delta`; the results meet the same tolerances as cold
+/// solves. Stops at the first point that fails: the solutions before it and
+/// its error.
+///
+/// ```
+/// use wedgecontact_solver::{curve, Load, Scene, SolveOptions, Face};
+/// let scenes: Vec<Scene> = [0.02, 0.03]
+///     .iter()
+///     .map(|&delta| Scene { load: Load::Displacement { delta, gamma: 0.0 }, ..Scene::table1(Face::Sliding, 0.5) })
+///     .collect();
+/// let opts = SolveOptions { h: Some(0.125), ..Default::default() };
+/// let (sols, err) = curve(&scenes, &opts, true);
+/// assert!(err.is_none() && sols.len() == 2 && sols[1].force > sols[0].force);
+/// ```
+pub fn curve(
+    scenes: &[Scene],
+    opts: &SolveOptions,
+    warm: bool,
+) -> (Vec<Solution>, Option<SolverError>) {
+    let mut sols = Vec::with_capacity(scenes.len());
+    let (mut prev, mut levels) = (Vec::new(), Vec::new());
+    for scene in scenes {
+        let sol = check(scene, opts).and_then(|()| {
+            let start = if warm { prev.as_slice() } else { &[] };
+            domain::solve_from(scene, opts, start, &mut levels)
+        });
+        match sol {
+            Ok(s) => sols.push(s),
+            Err(e) => return (sols, Some(e)),
+        }
+        std::mem::swap(&mut prev, &mut levels);
+    }
+    (sols, None)
+}
+
+/// The input checks of [`solve`].
+fn check(scene: &Scene, opts: &SolveOptions) -> Result<()> {
     scene.validate()?;
     error::check("tol", opts.tol, "finite and in (0, 1)", |t| {
         t > 0.0 && t < 1.0
@@ -181,6 +226,5 @@ pub fn solve(scene: &Scene, opts: &SolveOptions) -> Result<Solution> {
             }
         }
     }
-    let sol = domain::solve(scene, opts)?;
-    Ok(sol)
+    Ok(())
 }

@@ -317,6 +317,67 @@ fn unreachable(
     }
 }
 
+/// A start value on a grid (owned, unlike [`Warm`]).
+struct Seed<'a> {
+    grid: &'a Grid,
+    q: Vec<f64>,
+    delta: f64,
+    gamma: f64,
+}
+
+/// The start of the solve on `grid` from the coarser grid just solved
+/// (`coarse`) and the grids of a nearby earlier solve (`start`):
+/// * both: the coarse solution interpolated, plus the earlier solve's change
+///   from its coarse grid to this `h` (its pressure minus its coarse pressure
+///   interpolated; likewise `delta`, `gamma`). The interpolation error is
+///   mostly a matter of the grid, not of the load, so this carries over.
+/// * only the earlier solve's grid of this `h` (the first grid): that one.
+/// * only `coarse`: it (the cascade).
+fn seed<'a>(
+    grid: &'a Grid,
+    coarse: Option<&'a GridSolution>,
+    start: &'a [GridSolution],
+) -> Option<Seed<'a>> {
+    let same = |h: f64| move |s: &&GridSolution| (s.grid.h / h - 1.0).abs() < 1e-9;
+    let earlier = start.iter().find(same(grid.h));
+    match (coarse, earlier) {
+        (Some(c), Some(e)) => match start.iter().find(same(c.grid.h)) {
+            Some(ec) => {
+                let change: Vec<f64> =
+                    e.q.iter()
+                        .zip(e.grid.transfer(&ec.grid, &ec.q))
+                        .map(|(a, b)| a - b)
+                        .collect();
+                let q = grid
+                    .transfer(&c.grid, &c.q)
+                    .into_iter()
+                    .zip(grid.transfer(&e.grid, &change))
+                    .map(|(a, b)| (a + b).max(0.0))
+                    .collect();
+                Some(Seed {
+                    grid,
+                    q,
+                    delta: c.delta + (e.delta - ec.delta),
+                    gamma: c.gamma + (e.gamma - ec.gamma),
+                })
+            }
+            None => Some(Seed {
+                grid: &c.grid,
+                q: c.q.clone(),
+                delta: c.delta,
+                gamma: c.gamma,
+            }),
+        },
+        (Some(s), None) | (None, Some(s)) => Some(Seed {
+            grid: &s.grid,
+            q: s.q.clone(),
+            delta: s.delta,
+            gamma: s.gamma,
+        }),
+        (None, None) => None,
+    }
+}
+
 /// Solve `scene` as [`crate::solve`] documents, on the grids `grid_for(h)`;
 /// `check` sees each grid's solution and may stop the refinement with an error.
 pub fn run(
@@ -325,6 +386,24 @@ pub fn run(
     grid_for: &dyn Fn(f64) -> Result<Grid>,
     check: &mut dyn FnMut(&GridSolution) -> Result<()>,
 ) -> Result<Solution> {
+    run_from(scene, opts, grid_for, check, &[], &mut Vec::new())
+}
+
+/// [`run`], with each grid warm-started from the coarser grid just solved
+/// and the grids of `start` (the previous point of a curve: its pressures,
+/// interpolated when the rectangle differs, and its `delta`, `gamma`), as
+/// `seed` describes. The grids solved are left in `levels` (coarsest first)
+/// for the next point. A warm start changes only where the iteration starts:
+/// the result meets the same tolerances.
+pub fn run_from(
+    scene: &Scene,
+    opts: &SolveOptions,
+    grid_for: &dyn Fn(f64) -> Result<Grid>,
+    check: &mut dyn FnMut(&GridSolution) -> Result<()>,
+    start: &[GridSolution],
+    levels: &mut Vec<GridSolution>,
+) -> Result<Solution> {
+    levels.clear();
     let kind = Kind::of(scene);
     let mut hist = History {
         start: Instant::now(),
@@ -344,14 +423,16 @@ pub fn run(
     let mut last: Option<GridSolution> = None;
     loop {
         let grid = grid_for(h)?;
-        let warm = last.as_ref().map(|s| Warm {
-            grid: &s.grid,
+        let seed = seed(&grid, last.as_ref(), start);
+        let warm = seed.as_ref().map(|s| Warm {
+            grid: s.grid,
             q: &s.q,
             delta: s.delta,
             gamma: s.gamma,
         });
         let sol = solve_grid(scene, &grid, opts, warm)?;
         check(&sol)?;
+        levels.push(sol.clone());
         add(&mut hist.timings, &sol.timings);
         hist.attempts.extend(sol.attempts.iter().cloned());
         // The unknown of the load: P under displacement control, delta under force control.

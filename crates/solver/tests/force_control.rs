@@ -1,10 +1,12 @@
 //! Force control (`equilibrium.rs`): the outer solve for `delta` (and
 //! `gamma`) reproduces displacement control, reaches `P` to 1e-9, costs few
-//! inner iterations beyond one displacement-controlled solve, and gives
-//! bit-identical results on one and two threads.
+//! inner iterations beyond one displacement-controlled solve, survives a soft
+//! coating whose warm starts fail, and gives bit-identical results on one and
+//! two threads. Curves (`curve`): warm-started points equal cold ones to
+//! within the tolerances.
 
 use wedgecontact_solver::{
-    cache::KernelCache, solve, Domain, Face, Load, Par, Scene, Solution, SolveOptions,
+    cache::KernelCache, curve, solve, Domain, Face, Load, Par, Scene, Solution, SolveOptions,
 };
 
 fn hertz_half_space() -> Scene {
@@ -96,4 +98,92 @@ fn force_and_centre_control_are_identical_on_one_and_two_threads() {
     assert_eq!(a.delta.to_bits(), b.delta.to_bits());
     assert_eq!(a.gamma.to_bits(), b.gamma.to_bits());
     assert_eq!(a.iterations, b.iterations);
+}
+
+#[test]
+fn a_soft_coating_under_force_control_converges() {
+    // The no_panic seed that stopped a Hertz-stepped, warm-started outer loop
+    // (coated Newton stagnated at residual 1.8e4 from its warm start).
+    let mut s = Scene::table1(Face::Sliding, 1.4486805490258743);
+    (s.lam, s.beta) = (f64::INFINITY, 0.2);
+    s.load = Load::Force {
+        force: 1e-4,
+        center: None,
+    };
+    let opts = SolveOptions {
+        h: Some(0.25),
+        ..Default::default()
+    };
+    let sol = solve(&s, &opts).unwrap();
+    assert!((sol.force / 1e-4 - 1.0).abs() <= 1e-9, "P {}", sol.force);
+    assert!(*sol.residuals.last().unwrap() <= 1e-10);
+    // The answer is the displacement-controlled solution at the delta found.
+    let mut d = s.clone();
+    d.load = Load::Displacement {
+        delta: sol.delta,
+        gamma: 0.0,
+    };
+    let back = solve(&d, &opts).unwrap();
+    assert!((back.force / 1e-4 - 1.0).abs() <= 1e-8, "P {}", back.force);
+}
+
+/// Largest relative difference of `P` and largest difference of `delta`.
+fn largest_differences(a: &[Solution], b: &[Solution]) -> (f64, f64) {
+    a.iter().zip(b).fold((0.0, 0.0), |(p, d), (x, y)| {
+        (
+            f64::max(p, (x.force / y.force - 1.0).abs()),
+            f64::max(d, (x.delta - y.delta).abs()),
+        )
+    })
+}
+
+#[test]
+fn warm_curves_equal_cold_curves() {
+    let opts = SolveOptions {
+        h: Some(1.0 / 16.0),
+        ..Default::default()
+    };
+    for compliance in [0.0, 0.5] {
+        let base = Scene::table1(Face::Sliding, compliance);
+        let with = |load| Scene {
+            load,
+            ..base.clone()
+        };
+        let deltas: Vec<Scene> = [0.02, 0.04, 0.06, 0.08]
+            .iter()
+            .map(|&delta| with(Load::Displacement { delta, gamma: 0.0 }))
+            .collect();
+        let (cold, err) = curve(&deltas, &opts, false);
+        assert!(err.is_none());
+        let forces: Vec<Scene> = cold
+            .iter()
+            .map(|s| {
+                with(Load::Force {
+                    force: s.force,
+                    center: None,
+                })
+            })
+            .collect();
+        for scenes in [&deltas, &forces] {
+            let (c, e1) = curve(scenes, &opts, false);
+            let (w, e2) = curve(scenes, &opts, true);
+            assert!(e1.is_none() && e2.is_none());
+            // Cold points are the single solves.
+            for (sol, scene) in c.iter().zip(scenes.iter()) {
+                assert_eq!(sol.force, solve(scene, &opts).unwrap().force);
+            }
+            // Residuals <= 1e-10 and P to 1e-9 under force control.
+            let (dp, dd) = largest_differences(&c, &w);
+            assert!(dp <= 1e-9 && dd <= 1e-9, "A {compliance}: {dp:e}, {dd:e}");
+            // The saving is measured by `examples/warm_curve.rs`; here only
+            // that the warm points take no more outer solves.
+            let solves = |s: &[Solution]| s.iter().map(|x| x.solves).sum::<usize>();
+            assert!(
+                solves(&w) <= solves(&c),
+                "A {compliance}: warm {} vs cold {} solves",
+                solves(&w),
+                solves(&c)
+            );
+        }
+    }
 }
