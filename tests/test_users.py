@@ -125,6 +125,33 @@ def test_curve_displacement_and_force():
         wc.curve(scene)
 
 
+@pytest.mark.parametrize("compliance", [0.0, 0.5])
+def test_warm_curve_equals_cold_curve(compliance):
+    scene = wc.Scene(compliance=compliance)
+    deltas = [0.02, 0.035, 0.05]
+    warm = wc.curve(scene, deltas=deltas, h=1 / 16)
+    cold = wc.curve(scene, deltas=deltas, h=1 / 16, warm=False)
+    # Residuals <= 1e-10 either way: the same solution to within that.
+    np.testing.assert_allclose(warm.force, cold.force, rtol=1e-9)
+    for w, c in zip(warm.solutions, cold.solutions):
+        assert w.h == c.h and w.rectangle == c.rectangle
+        np.testing.assert_allclose(w.pressure, c.pressure, rtol=0, atol=1e-9 * c.pressure.max())
+    # Force control: P to 1e-9 and delta to the same accuracy.
+    fw = wc.curve(scene, forces=cold.force, h=1 / 16)
+    fc = wc.curve(scene, forces=cold.force, h=1 / 16, warm=False)
+    np.testing.assert_allclose(fw.delta, fc.delta, rtol=1e-8)
+    np.testing.assert_allclose(fw.force, cold.force, rtol=2e-9)
+    assert sum(s.solves for s in fw.solutions) <= sum(s.solves for s in fc.solutions)
+    # SI units go the same way.
+    ps = wc.PhysicalScene(**PHYS)
+    pw = wc.curve(ps, deltas=[1e-4, 2.5e-4], h=0.125)
+    pc = wc.curve(ps, deltas=[1e-4, 2.5e-4], h=0.125, warm=False)
+    assert pw.units == "SI"
+    np.testing.assert_allclose(pw.force, pc.force, rtol=1e-9)
+    with pytest.raises(TypeError, match="warm"):
+        wc.curve(scene, deltas=deltas, warm=1)  # type: ignore[arg-type]
+
+
 def test_table1_plot(tmp_path, capsys):
     png = tmp_path / "t1.png"
     assert cli.main(["table1", "--h", "0.125", "--plot", str(png)]) == 0
