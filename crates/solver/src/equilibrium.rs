@@ -177,11 +177,9 @@ impl Inner<'_> {
     /// punch shapes follow no such law.
     fn hertzian(&self) -> bool {
         self.scene.compliance <= 0.0
-            && self
-                .scene
-                .punch
-                .as_ref()
-                .is_none_or(|p| matches!(p, crate::punch::Profile::Paraboloid { .. }))
+            && self.scene.punch.as_ref().map_or(true, |p| {
+                matches!(p, crate::punch::Profile::Paraboloid { .. })
+            })
     }
 
     /// `delta` with `P(delta) = force` at fixed `gamma`: a root of
