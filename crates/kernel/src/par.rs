@@ -16,12 +16,41 @@ pub enum Par {
     Rayon,
 }
 
-/// Fill `out[i] = f(i)` serially or in parallel.
+/// Work (roughly floating-point operations) below which a parallel region
+/// runs on the calling thread: waking a rayon worker and joining it costs
+/// some 10-50 us, about what 2^16 operations take, so smaller regions (the
+/// products on coarse grids, short fills) were slower on two threads than on
+/// one, and their idle workers spun in `sched_yield`.
+pub const GRAIN: usize = 1 << 16;
+
+impl Par {
+    /// `self` for a region of about `work` operations, `Par::Seq` when
+    /// `work < GRAIN`. Callers give regions whose bits do not depend on the
+    /// schedule, so the threshold changes only the time.
+    ///
+    /// ```
+    /// use wedgecontact_kernel::par::{Par, GRAIN};
+    /// assert_eq!(Par::Rayon.for_work(GRAIN - 1), Par::Seq);
+    /// assert_eq!(Par::Rayon.for_work(GRAIN), Par::Rayon);
+    /// assert_eq!(Par::Seq.for_work(usize::MAX), Par::Seq);
+    /// ```
+    #[inline]
+    pub fn for_work(self, work: usize) -> Par {
+        if work < GRAIN {
+            Par::Seq
+        } else {
+            self
+        }
+    }
+}
+
+/// Fill `out[i] = f(i)` serially or in parallel (serially below 256 values:
+/// each `f` costs some 10-1000 operations, see [`GRAIN`]).
 pub fn fill<F>(par: Par, out: &mut [f64], f: F)
 where
     F: Fn(usize) -> f64 + Sync + Send,
 {
-    match par {
+    match par.for_work(out.len() << 8) {
         Par::Seq => out.iter_mut().enumerate().for_each(|(i, o)| *o = f(i)),
         Par::Rayon => out
             .par_iter_mut()

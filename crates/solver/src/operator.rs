@@ -91,7 +91,7 @@ impl KStarPart {
             s.copy_from_slice(tmp);
         };
         let init = || (fy.work(), vec![0.0; nx * ny]);
-        match par {
+        match par.for_work(nx * nx * ny * 64) {
             Par::Seq => {
                 let mut w = init();
                 hat.chunks_mut(nx * ny)
@@ -335,6 +335,7 @@ impl Operator {
     fn cr_spectrum(&self, par: Par) -> Vec<f64> {
         let (nx, ny) = (self.grid.nx, self.grid.ny);
         let (ly, lx) = (self.fy.len(), self.fx.len());
+        let par = par.for_work(nx * ny * 128);
         let mut along_y = vec![0.0; nx * ny];
         chunks_fft(par, &self.fy, &mut along_y, ny, |w, a, r| {
             w.x.fill(0.0);
@@ -373,7 +374,8 @@ impl Operator {
     fn row_sum_max(&self, par: Par) -> f64 {
         let (nx, ny) = (self.grid.nx, self.grid.ny);
         let mut best = vec![0.0; nx];
-        chunks(par, &mut best, 1, |i, b| {
+        let per_line = if self.kstar.is_some() { ny } else { nx * ny };
+        chunks(par.for_work(nx * per_line), &mut best, 1, |i, b| {
             // prefix[m] = sum_{m' < m} sum_k |T_m'[i][k]|
             let mut prefix = vec![0.0; ny + 1];
             for m in 0..ny {
@@ -424,6 +426,9 @@ impl Operator {
     pub fn apply(&self, q: &[f64], out: &mut [f64], par: Par) {
         let (nx, ny) = (self.grid.nx, self.grid.ny);
         let ly = self.fy.len();
+        // One decision for the whole product: coarse grids run serially.
+        let dense = if self.kstar.is_some() { 4 * nx } else { 0 };
+        let par = par.for_work(nx * ny * (dense + 100));
         // Spectra of the columns x = x_k along y, [k][f] ...
         let mut cols = vec![C64::default(); nx * ny];
         chunks_fft(par, &self.fy, &mut cols, ny, |w, k, s| {

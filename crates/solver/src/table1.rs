@@ -6,7 +6,7 @@
 //! println!("{}", table1::format(&rows));
 //! ```
 
-use wedgecontact_kernel::wedge::Face;
+use wedgecontact_kernel::{wedge::Face, Par};
 
 use crate::error::Result;
 use crate::scene::Scene;
@@ -185,8 +185,28 @@ pub fn compute_row(paper: &PaperRow, opts: &SolveOptions) -> Result<Row> {
 
 /// All nine rows (A, B, C x compliance 0, 0.3, 0.5); a row whose kernel is
 /// not available yet is an `Err`.
+///
+/// With `opts.par = Par::Rayon` the three faces run concurrently, each
+/// face's rows in order: the coated rows then find the bare row's `K_*`
+/// parts in `opts.cache` (faces have different wedges, so no entry is built
+/// twice), and the serial parts of one solve (the iteration's own steps)
+/// overlap another face's work. Every row is a pure function of its scene
+/// and `opts`, so the numbers are those of `Par::Seq`.
 pub fn compute(opts: &SolveOptions) -> Vec<(PaperRow, Result<Row>)> {
-    PAPER.iter().map(|p| (*p, compute_row(p, opts))).collect()
+    let face = |rows: &[PaperRow]| -> Vec<(PaperRow, Result<Row>)> {
+        rows.iter().map(|p| (*p, compute_row(p, opts))).collect()
+    };
+    match opts.par {
+        Par::Seq => face(&PAPER),
+        Par::Rayon => {
+            // The bare clamped and free rows cost the most: start them first.
+            let (c, (b, a)) = rayon::join(
+                || face(&PAPER[6..9]),
+                || rayon::join(|| face(&PAPER[3..6]), || face(&PAPER[0..3])),
+            );
+            a.into_iter().chain(b).chain(c).collect()
+        }
+    }
 }
 
 /// A plain-text table: for each row, the paper's line, ours, and the relative

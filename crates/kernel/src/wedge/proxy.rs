@@ -51,15 +51,21 @@ fn lagrange(r: f64, x: &[f64], w: &[f64]) -> Vec<f64> {
 /// Largest of the last two Chebyshev coefficients in the first radial index,
 /// over all `(q, l)`: the size of what the degree-`n` proxy leaves out.
 fn tail(d: &[f64], n: usize, m: usize) -> f64 {
+    // cos(pi k (2 j + 1) / 2 n) for the two k, once (not per (q, l)).
+    let cosines: Vec<Vec<f64>> = [n - 2, n - 1]
+        .iter()
+        .map(|&k| {
+            (0..n)
+                .map(|j| (PI * k as f64 * (2 * j + 1) as f64 / (2 * n) as f64).cos())
+                .collect()
+        })
+        .collect();
     let mut worst = 0.0f64;
     for q in 0..n {
         for l in 0..m {
-            for k in [n - 2, n - 1] {
+            for cos_k in &cosines {
                 let c: f64 = (0..n)
-                    .map(|j| {
-                        d[(j * n + q) * m + l]
-                            * (PI * k as f64 * (2 * j + 1) as f64 / (2 * n) as f64).cos()
-                    })
+                    .map(|j| d[(j * n + q) * m + l] * cos_k[j])
                     .sum::<f64>()
                     * 2.0
                     / n as f64;
