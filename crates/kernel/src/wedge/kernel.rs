@@ -449,10 +449,18 @@ impl Wedge {
         };
         // Each row is a pure function of (psi, sg, radius): the threads only
         // change who computes it, never its bits (see clean_upper_avx_state
-        // for why two workers were once slower than one).
+        // for why two workers were once slower than one). One row per task:
+        // a row costs milliseconds, and small radii cost more (fewer of their
+        // Bessel values vanish), so the halves of the sorted radii rayon
+        // would otherwise hand out are unequal.
         let rows: Vec<Arc<Rows>> = match par {
             Par::Seq => cached.iter().enumerate().map(compute).collect(),
-            Par::Rayon => cached.par_iter().enumerate().map(compute).collect(),
+            Par::Rayon => cached
+                .par_iter()
+                .with_max_len(1)
+                .enumerate()
+                .map(compute)
+                .collect(),
         };
         let mut cache = self.rows_cache.lock().unwrap_or_else(|e| e.into_inner());
         if cache.len() + radii.len() > ROWS_CACHE_MAX {
