@@ -60,6 +60,35 @@ impl Store {
         }
     }
 
+    /// The value `pick` finds, its entry moved to most recently used.
+    fn hit<T>(&mut self, pick: impl Fn(&Entry) -> Option<T>) -> Option<T> {
+        let (i, v) = self
+            .entries
+            .iter()
+            .enumerate()
+            .find_map(|(i, e)| pick(e).map(|v| (i, v)))?;
+        let e = self.entries.remove(i);
+        self.entries.push(e);
+        Some(v)
+    }
+
+    /// What `pick` finds if another thread kept it while the caller built
+    /// `value` (the same bits: keep one copy, and one Bessel-row cache per
+    /// wedge), else `value`, its entry `e` kept if it fits within `cap`.
+    fn get_or_keep<T>(
+        &mut self,
+        pick: impl Fn(&Entry) -> Option<T>,
+        e: Entry,
+        cap: usize,
+        value: T,
+    ) -> T {
+        if let Some(v) = self.hit(pick) {
+            return v;
+        }
+        self.insert(e, cap);
+        value
+    }
+
     /// Keep `e` if it fits beside the rest within `cap`.
     fn insert(&mut self, e: Entry, cap: usize) {
         let b = e.bytes();
@@ -163,10 +192,11 @@ impl KernelCache {
     /// The scene's wedge at kernel tolerance `tol`, built once.
     pub(crate) fn wedge(&self, scene: &Scene, tol: f64) -> Result<Arc<Wedge>> {
         let key = wedge_key(scene.face, scene.alpha, scene.nu, tol);
-        if let Some(w) = self.hit(|e| match e {
+        let pick = |e: &Entry| match e {
             Entry::Wedge(k, w) if *k == key => Some(w.clone()),
             _ => None,
-        }) {
+        };
+        if let Some(w) = self.lock().hit(pick) {
             return Ok(w);
         }
         let w = Arc::new(Wedge::with_options(
@@ -177,8 +207,7 @@ impl KernelCache {
         )?);
         let mut s = self.lock();
         let cap = s.limit.min(MEMORY_BUDGET);
-        s.insert(Entry::Wedge(key, w.clone()), cap);
-        Ok(w)
+        Ok(s.get_or_keep(pick, Entry::Wedge(key, w.clone()), cap, w))
     }
 
     /// The `K_*` part of `wedge` on the grid of `radii` and `dz`, from the
@@ -198,30 +227,17 @@ impl KernelCache {
             bits(radii),
             bits(dz),
         );
-        if let Some(p) = self.hit(|e| match e {
+        let pick = |e: &Entry| match e {
             Entry::Part(k, p) if *k == key => Some(p.clone()),
             _ => None,
-        }) {
+        };
+        if let Some(p) = self.lock().hit(pick) {
             return Ok(p);
         }
         let p = Arc::new(build()?);
         let mut s = self.lock();
         let cap = s.limit.min(MEMORY_BUDGET.saturating_sub(room));
-        s.insert(Entry::Part(key, p.clone()), cap);
-        Ok(p)
-    }
-
-    /// The value `pick` finds, its entry moved to most recently used.
-    fn hit<T>(&self, pick: impl Fn(&Entry) -> Option<T>) -> Option<T> {
-        let mut s = self.lock();
-        let (i, v) = s
-            .entries
-            .iter()
-            .enumerate()
-            .find_map(|(i, e)| pick(e).map(|v| (i, v)))?;
-        let e = s.entries.remove(i);
-        s.entries.push(e);
-        Some(v)
+        Ok(s.get_or_keep(pick, Entry::Part(key.clone(), p.clone()), cap, p))
     }
 }
 
@@ -233,6 +249,38 @@ fn wedge_key(face: Face, alpha: f64, nu: f64, tol: f64) -> WedgeKey {
 mod tests {
     use super::*;
     use crate::{solve, SolveOptions};
+
+    #[test]
+    fn an_entry_kept_meanwhile_by_another_thread_is_used_once() {
+        // Two threads missed the same wedge and built it; the one finishing
+        // second gets the first one's (and so shares its Bessel rows).
+        let wedge = || Arc::new(Wedge::new(1.4, 0.3, Face::Clamped).unwrap());
+        let key = wedge_key(Face::Clamped, 1.4, 0.3, 1e-10);
+        let pick = |e: &Entry| match e {
+            Entry::Wedge(k, w) if *k == key => Some(w.clone()),
+            _ => None,
+        };
+        let mut store = Store {
+            limit: DEFAULT_LIMIT,
+            entries: Vec::new(),
+        };
+        let (first, second) = (wedge(), wedge());
+        let kept = store.get_or_keep(
+            pick,
+            Entry::Wedge(key, first.clone()),
+            DEFAULT_LIMIT,
+            first.clone(),
+        );
+        assert!(Arc::ptr_eq(&kept, &first));
+        let got = store.get_or_keep(
+            pick,
+            Entry::Wedge(key, second.clone()),
+            DEFAULT_LIMIT,
+            second,
+        );
+        assert!(Arc::ptr_eq(&got, &first));
+        assert_eq!(store.entries.len(), 1);
+    }
 
     #[test]
     fn bounded_shared_by_clones_and_cleared() {
