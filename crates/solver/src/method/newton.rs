@@ -252,7 +252,7 @@ impl Iteration for ActiveSet<'_> {
                     .map(|p| if q[p] > 0.0 { u[p] } else { 0.0 })
                     .collect();
                 let mut z = vec![0.0; n];
-                m.apply(&ua, &mut z);
+                m.apply(&ua, &mut z, self.par);
                 z
             }
         };

@@ -11,6 +11,8 @@ use realfft::{RealFftPlanner, RealToComplex};
 use std::sync::Arc;
 
 use crate::grid::Grid;
+use crate::operator::chunks;
+use wedgecontact_kernel::Par;
 
 /// `M` on one grid, with its transforms planned once.
 pub(crate) struct SqrtLaplacian {
@@ -44,30 +46,33 @@ impl SqrtLaplacian {
         }
     }
 
-    /// `out = M x`.
-    pub(crate) fn apply(&self, x: &[f64], out: &mut [f64]) {
+    /// `out = M x`; each line's transform is the same serial code on any
+    /// thread, so `Par::Seq` and `Par::Rayon` agree bit for bit.
+    pub(crate) fn apply(&self, x: &[f64], out: &mut [f64], par: Par) {
+        // About as much work as a product with C: below the grain, serial.
+        let par = par.for_work(self.nx * self.ny * 200);
         out.copy_from_slice(x);
-        self.dst2(out);
+        self.dst2(out, par);
         for (o, s) in out.iter_mut().zip(&self.symbol) {
             *o *= s;
         }
-        self.dst2(out);
+        self.dst2(out, par);
     }
 
-    /// Orthonormal DST-I along x, then along y, in place.
-    fn dst2(&self, a: &mut [f64]) {
+    /// Orthonormal DST-I along x, then along y (on the transpose), in place.
+    fn dst2(&self, a: &mut [f64], par: Par) {
         let (nx, ny) = (self.nx, self.ny);
-        let mut line = vec![0.0; nx.max(ny)];
+        chunks(par, a, nx, |_, row| dst1(&*self.fx, row));
+        let mut cols = vec![0.0; nx * ny];
         for j in 0..ny {
-            dst1(&*self.fx, &mut a[j * nx..(j + 1) * nx]);
-        }
-        for i in 0..nx {
-            for j in 0..ny {
-                line[j] = a[j * nx + i];
+            for i in 0..nx {
+                cols[i * ny + j] = a[j * nx + i];
             }
-            dst1(&*self.fy, &mut line[..ny]);
-            for j in 0..ny {
-                a[j * nx + i] = line[j];
+        }
+        chunks(par, &mut cols, ny, |_, col| dst1(&*self.fy, col));
+        for j in 0..ny {
+            for i in 0..nx {
+                a[j * nx + i] = cols[i * ny + j];
             }
         }
     }
@@ -106,15 +111,15 @@ mod tests {
             .map(|p| ((p * 7919) % 101) as f64 / 101.0 - 0.5)
             .collect();
         let mut a = x.clone();
-        m.dst2(&mut a);
-        m.dst2(&mut a);
+        m.dst2(&mut a, Par::Seq);
+        m.dst2(&mut a, Par::Seq);
         for (a, x) in a.iter().zip(&x) {
             assert!((a - x).abs() < 1e-12, "{a} vs {x}");
         }
         // M M x = -Laplacian x (five-point, zero outside the rectangle)
         let (mut mx, mut mmx) = (vec![0.0; n], vec![0.0; n]);
-        m.apply(&x, &mut mx);
-        m.apply(&mx, &mut mmx);
+        m.apply(&x, &mut mx, Par::Seq);
+        m.apply(&mx, &mut mmx, Par::Seq);
         let (nx, ny, h2) = (grid.nx, grid.ny, grid.h * grid.h);
         let at = |i: isize, j: isize| {
             if i < 0 || j < 0 || i >= nx as isize || j >= ny as isize {
@@ -135,5 +140,28 @@ mod tests {
                 );
             }
         }
+    }
+
+    #[test]
+    fn threads_do_not_change_the_bits() {
+        // h = 1/32: above the work threshold, so the lines run on rayon.
+        let grid = Grid::new(0.5, 1.0 / 32.0).unwrap();
+        let m = SqrtLaplacian::new(&grid);
+        assert_eq!(Par::Rayon.for_work(grid.nx * grid.ny * 200), Par::Rayon);
+        let x: Vec<f64> = (0..grid.len())
+            .map(|p| ((p * 7919) % 101) as f64 / 101.0 - 0.5)
+            .collect();
+        let run = |par: Par| {
+            let mut out = vec![0.0; x.len()];
+            rayon::ThreadPoolBuilder::new()
+                .num_threads(2)
+                .build()
+                .unwrap()
+                .install(|| m.apply(&x, &mut out, par));
+            out
+        };
+        let seq = run(Par::Seq);
+        assert!(seq.iter().any(|&v| v != 0.0));
+        assert_eq!(seq, run(Par::Rayon));
     }
 }
