@@ -394,7 +394,10 @@ impl Wedge {
         let kb = S_BLOCK.min(ns);
         let mut g = vec![0.0; np * kb];
         let mut c = vec![0.0; m * kb];
-        let mut acc = vec![0.0; np * m];
+        // Zeros written, not calloc'd: the sums below read before they write
+        // (see `proxy::interpolate` for why that matters on fresh pages).
+        let mut acc = Vec::with_capacity(np * m);
+        acc.resize(np * m, 0.0);
         for k0 in (0..ns).step_by(kb) {
             let len = kb.min(ns - k0);
             let node = |q: usize| -> Vec<f64> {

@@ -118,6 +118,11 @@ fn interpolate(d: &[f64], l: &[Vec<f64>], n: usize, m: usize, par: Par) -> Vec<f
         e
     };
     let second = |a: usize, row: &mut [f64]| {
+        // Write the fresh (calloc'd) row before reading it: a first read maps
+        // the shared zero page and the write after it must then flush the
+        // other threads' TLBs (an interrupt per page: 17 % of a two-thread
+        // Table 1 run went to those). The same zeros, so the same bits.
+        row.fill(0.0);
         let e = first(a);
         for (b, out) in row.chunks_mut(m).enumerate() {
             for (q, &lq) in l[b].iter().enumerate() {
