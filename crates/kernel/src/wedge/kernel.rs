@@ -432,7 +432,10 @@ impl Wedge {
         let kb = S_BLOCK.min(ns);
         let mut g = vec![0.0; np * kb];
         let mut c = vec![0.0; m * kb];
-        let mut acc = vec![0.0; np * m];
+        // Zeros written, not calloc'd: the sums below read before they write
+        // (see `proxy::interpolate` for why that matters on fresh pages).
+        let mut acc = Vec::with_capacity(np * m);
+        acc.resize(np * m, 0.0);
         for k0 in (0..ns).step_by(kb) {
             let len = kb.min(ns - k0);
             // G(s; a, b) = G(s; b, a) (Q is symmetric): each pair once, a <= b.
@@ -519,10 +522,18 @@ impl Wedge {
         };
         // Each row is a pure function of (psi, sg, radius, plan): the threads only
         // change who computes it, never its bits (see clean_upper_avx_state
-        // for why two workers were once slower than one).
+        // for why two workers were once slower than one). One row per task:
+        // a row costs milliseconds, and small radii cost more (fewer of their
+        // Bessel values vanish), so the halves of the sorted radii rayon
+        // would otherwise hand out are unequal.
         let rows: Vec<Arc<Rows>> = match par {
             Par::Seq => cached.iter().enumerate().map(compute).collect(),
-            Par::Rayon => cached.par_iter().enumerate().map(compute).collect(),
+            Par::Rayon => cached
+                .par_iter()
+                .with_max_len(1)
+                .enumerate()
+                .map(compute)
+                .collect(),
         };
         let mut cache = self.rows_cache.lock().unwrap_or_else(|e| e.into_inner());
         let mut held: usize = cache.values().map(|r| r.bytes()).sum();

@@ -51,15 +51,21 @@ fn lagrange(r: f64, x: &[f64], w: &[f64]) -> Vec<f64> {
 /// Largest of the last two Chebyshev coefficients in the first radial index,
 /// over all `(q, l)`: the size of what the degree-`n` proxy leaves out.
 fn tail(d: &[f64], n: usize, m: usize) -> f64 {
+    // cos(pi k (2 j + 1) / 2 n) for the two k, once (not per (q, l)).
+    let cosines: Vec<Vec<f64>> = [n - 2, n - 1]
+        .iter()
+        .map(|&k| {
+            (0..n)
+                .map(|j| (PI * k as f64 * (2 * j + 1) as f64 / (2 * n) as f64).cos())
+                .collect()
+        })
+        .collect();
     let mut worst = 0.0f64;
     for q in 0..n {
         for l in 0..m {
-            for k in [n - 2, n - 1] {
+            for cos_k in &cosines {
                 let c: f64 = (0..n)
-                    .map(|j| {
-                        d[(j * n + q) * m + l]
-                            * (PI * k as f64 * (2 * j + 1) as f64 / (2 * n) as f64).cos()
-                    })
+                    .map(|j| d[(j * n + q) * m + l] * cos_k[j])
                     .sum::<f64>()
                     * 2.0
                     / n as f64;
@@ -145,15 +151,17 @@ impl Proxy {
     pub(crate) fn interpolate(&self, par: Par) -> Vec<f64> {
         let (nr, m) = (self.lagrange.len() / self.nodes.len(), self.m());
         let mut values = vec![0.0; nr * nr * m];
+        // Write each fresh (calloc'd) row before reading it: a first read maps
+        // the shared zero page and the write after it must then flush the
+        // other threads' TLBs (an interrupt per page: 17 % of a two-thread
+        // Table 1 run went to those). The same zeros, so the same bits.
+        let row = |(a, row): (usize, &mut [f64])| {
+            row.fill(0.0);
+            self.add_row(a, row)
+        };
         match par {
-            Par::Seq => values
-                .chunks_mut(nr * m)
-                .enumerate()
-                .for_each(|(a, row)| self.add_row(a, row)),
-            Par::Rayon => values
-                .par_chunks_mut(nr * m)
-                .enumerate()
-                .for_each(|(a, row)| self.add_row(a, row)),
+            Par::Seq => values.chunks_mut(nr * m).enumerate().for_each(row),
+            Par::Rayon => values.par_chunks_mut(nr * m).enumerate().for_each(row),
         }
         values
     }
