@@ -297,7 +297,7 @@ def test_ctrl_c_interrupts_a_long_solve_within_a_second():
     timer.start()
     try:
         with pytest.raises(KeyboardInterrupt):
-            wc.solve(scene, h=1.0 / 256)  # takes well over a second
+            wc.solve(scene, h=1.0 / 512)  # takes well over a second (1.8 s)
             finished = True
             time.sleep(10)  # the signal still arrives here if the solve was faster
         caught = time.monotonic()

@@ -3,7 +3,7 @@
 
 use std::f64::consts::PI;
 use wedgecontact_kernel::wedge::{
-    check_wedge, Face, Wedge, WedgeOptions, ALPHA_MIN, FREE_ALPHA_MIN,
+    check_wedge, Face, KStarGrid, Wedge, WedgeOptions, ALPHA_MIN, FREE_ALPHA_MIN,
 };
 use wedgecontact_kernel::Par;
 
@@ -266,4 +266,32 @@ fn outer_product_equals_the_pointwise_batch_bit_for_bit() {
     let w = Wedge::new(PI / 2.0, 0.3, Face::Clamped).unwrap();
     let err = w.k_star_outer(&[1.0], &[1.0, -1.0], &[0.0], Par::Seq);
     assert!(format!("{}", err.unwrap_err()).contains("invalid x"));
+}
+
+#[test]
+fn the_mirror_kernel_on_many_radii_goes_through_the_proxy_within_tol() {
+    // Problem A at 90 degrees: K_* = 1/sqrt((r + x)^2 + dz^2) exactly; on more
+    // than 48 radii it is interpolated from Chebyshev radii (the operator then
+    // keeps it low-rank), within the default tol relative to 1/(r + x).
+    let w = Wedge::new(PI / 2.0, 0.3, Face::Sliding).unwrap();
+    let radii: Vec<f64> = (0..65).map(|i| 0.5 + i as f64 / 64.0).collect();
+    let dz: Vec<f64> = (0..33).map(|l| l as f64 / 16.0).collect();
+    let factored = w.k_star_grid_factored(&radii, &dz, Par::Seq).unwrap();
+    assert!(matches!(factored, KStarGrid::Chebyshev(_)));
+    let g = w.k_star_grid(&radii, &dz, Par::Rayon).unwrap();
+    let (n, m) = (radii.len(), dz.len());
+    let mut worst = 0.0f64;
+    for a in 0..n {
+        for b in 0..n {
+            for (l, &d) in dz.iter().enumerate() {
+                let (r, x) = (radii[a], radii[b]);
+                let exact = 1.0 / ((r + x).powi(2) + d * d).sqrt();
+                worst = worst.max((g.values[(a * n + b) * m + l] - exact).abs() * (r + x));
+            }
+        }
+    }
+    assert!(
+        worst <= 1e-10,
+        "interpolated mirror kernel off by {worst:e}"
+    );
 }

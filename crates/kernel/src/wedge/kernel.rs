@@ -353,8 +353,10 @@ impl Wedge {
         for &d in dz {
             check("dz", d, "finite", |_| true)?;
         }
-        let general = matches!(self.route, Route::General { .. });
-        if general && radii.len() > proxy::MIN_RADII && !dz.is_empty() {
+        // The mirror image `1/sqrt((r + x)^2 + dz^2)` is as smooth as the
+        // general kernel: its proxy too keeps the operator low-rank.
+        let smooth = !matches!(self.route, Route::Zero);
+        if smooth && radii.len() > proxy::MIN_RADII && !dz.is_empty() {
             // Many radial nodes: K_* is smooth in r and x away from the edge, so
             // evaluate it at Chebyshev radii only and interpolate (error checked).
             let tol = self.options.tol;
