@@ -1,12 +1,15 @@
 //! Equilibrium of the punch (2.2): force `P = Int q dS` and moment
 //! `Int x q dS` on one grid, and force control (solve for `delta`, and for
-//! `gamma` when the centre is given).
+//! `gamma` when the centre is given). A bare scene carries the force as a
+//! constraint of its active-set method (one solve gives `delta`); a coated
+//! one (or a bare one whose constrained run fails) searches `delta` by a
+//! bracketed secant.
 
 use std::time::Instant;
 
 use crate::error::{Result, SolverError};
 use crate::grid::Grid;
-use crate::method::{auto, Attempt, Method, Problem};
+use crate::method::{auto, newton, Attempt, Method, Problem, Scheme, Termination};
 use crate::operator::Operator;
 use crate::scene::{Load, Scene};
 use crate::solution::Timings;
@@ -171,6 +174,69 @@ impl Inner<'_> {
         }
     }
 
+    /// A bare scene under force control in one solve: the active-set method
+    /// with `sum q` held at the force ([`newton::run_force`]), `delta` its
+    /// multiplier. The start is `q0`, else the pressure `max(g(guess), 0)`
+    /// (`guess` defaults to `dc + 0.05`). A run that does not converge is
+    /// an error (with its iterations) and is never returned.
+    fn force_direct(
+        &mut self,
+        force: f64,
+        gamma: f64,
+        guess: Option<f64>,
+        q0: Option<&[f64]>,
+    ) -> Result<(f64, Eval)> {
+        let t = Instant::now();
+        let g0 = self.gap(0.0, gamma);
+        let prob = self.problem(&g0);
+        let start: Vec<f64> = match q0 {
+            Some(q) => q.to_vec(),
+            None => {
+                let d = guess.unwrap_or(0.05 - prob.g_max());
+                g0.iter().map(|g| (g + d).max(0.0)).collect()
+            }
+        };
+        let cell = self.op.grid().h * self.op.grid().h;
+        let ctl = self.opts.control();
+        let run = newton::run_force(&prob, &ctl, &self.opts.params, &start, force / cell);
+        self.seconds += t.elapsed().as_secs_f64();
+        let (out, delta) = run?;
+        let attempt = Attempt {
+            method: Scheme::ActiveSet,
+            termination: out.termination,
+            iterations: out.iterations,
+            residual: out.residuals.last().copied().unwrap_or(f64::INFINITY),
+            contraction: None,
+            h: self.op.grid().h,
+        };
+        self.iterations += out.iterations;
+        if out.termination != Termination::Converged {
+            return Err(SolverError::Convergence {
+                method: attempt.describe(),
+                iterations: out.iterations,
+                residual: attempt.residual,
+                hint: "force-controlled active set".into(),
+                attempts: vec![attempt],
+            });
+        }
+        self.solves += 1;
+        let q = out.q.clone();
+        let (force, moment) = moments(self.op.grid(), &q);
+        let choice = auto::Choice {
+            outcome: out,
+            attempts: vec![attempt],
+        };
+        Ok((
+            delta,
+            Eval {
+                q,
+                force,
+                moment,
+                choice,
+            },
+        ))
+    }
+
     /// Whether `P(delta)` is a Hertz power law, `P ~ (delta - dc)^(3/2)`: a
     /// bare paraboloid (the half-space exactly, the wedge to leading order).
     /// Coated scenes (`q ~ (g / A)^(1/beta)` for a soft coating) and other
@@ -205,6 +271,14 @@ impl Inner<'_> {
         guess: Option<f64>,
         q0: Option<&[f64]>,
     ) -> Result<(f64, Eval)> {
+        // A bare scene needs no search on delta: one force-controlled solve
+        // (the search below remains its fallback).
+        if self.scene.compliance <= 0.0 && self.opts.method != Method::Picard && force > 0.0 {
+            match self.force_direct(force, gamma, guess, q0) {
+                Err(SolverError::Convergence { .. }) => {}
+                other => return other,
+            }
+        }
         let target = force.powf(2.0 / 3.0);
         let phi = |p: f64| p.powf(2.0 / 3.0) - target;
         let done = |p: f64| (p / force - 1.0).abs() <= FORCE_TOL;

@@ -60,14 +60,59 @@ fn force_control_inverts_displacement_control_in_few_inner_iterations() {
             // against 2); the bound below is for the bare active set.
             continue;
         }
-        // Before the secant and the extrapolated warm start: 61 inner
-        // iterations in 6 solves against 12 (now 19 in 4).
+        // A bare scene is solved with the force as a constraint, one solve
+        // (before: a secant on delta, 19 inner iterations in 4 solves, and
+        // before that 61 in 6, against 12 under displacement control; now 9).
         assert!(
-            f.iterations <= 2 * d.iterations,
+            f.solves == 1 && f.iterations <= d.iterations + 2,
             "A {compliance}: {} inner iterations in {} solves, displacement control {}",
             f.iterations,
             f.solves,
             d.iterations
+        );
+    }
+}
+
+#[test]
+fn bare_wedges_under_force_control_take_one_solve_per_grid() {
+    // The force-controlled active set on each face of the Table 1 wedge,
+    // under force and under force-and-centre control.
+    for face in [Face::Sliding, Face::Clamped, Face::Free] {
+        let scene = Scene::table1(face, 0.0);
+        let opts = at(1.0 / 32.0);
+        let d = solve(&scene, &opts).unwrap();
+        let f = solve(&forced(&scene, d.force, None), &opts).unwrap();
+        assert!((f.force / d.force - 1.0).abs() <= 1e-9, "{face:?}: P");
+        assert!(
+            (f.delta - 0.05).abs() <= 2e-10,
+            "{face:?}: delta {}",
+            f.delta
+        );
+        let dq = f
+            .pressure
+            .iter()
+            .zip(&d.pressure)
+            .map(|(a, b)| (a - b).abs())
+            .fold(0.0, f64::max);
+        let qmax = d.pressure.iter().cloned().fold(0.0, f64::max);
+        assert!(dq <= 1e-8 * qmax, "{face:?}: pressures differ by {dq:e}");
+        assert!(
+            f.solves == 1 && f.iterations <= d.iterations + 2,
+            "{face:?}: {} inner iterations in {} solves, displacement control {}",
+            f.iterations,
+            f.solves,
+            d.iterations
+        );
+        let c = solve(&forced(&scene, d.force, Some(d.center)), &opts).unwrap();
+        assert!(
+            (c.force / d.force - 1.0).abs() <= 1e-9,
+            "{face:?}: P (centre)"
+        );
+        assert!((c.gamma).abs() <= 1e-6, "{face:?}: gamma {}", c.gamma);
+        assert!(
+            (c.delta - 0.05).abs() <= 1e-7,
+            "{face:?}: delta (centre) {}",
+            c.delta
         );
     }
 }

@@ -23,6 +23,13 @@
 //!   stagnated (996 iterations; cold: 27). While the contact set holds, `C q` is
 //!   updated by `-tau C t` (one matvec per step, not two); a state is judged
 //!   converged only on a freshly computed `C q`.
+//! * Bare under force control ([`run_force`]): the same iteration with the
+//!   constraint `sum q = P / h^2`, as Polonsky and Keer posed it: the
+//!   direction has zero mean on the contact set, pressures are rescaled to
+//!   the load when the set changes, and `delta` is the mean of `C q - g` over
+//!   the contact set. One run replaces force control's search on `delta`:
+//!   half-space Hertz at `h = 1/64`, 11 iterations on the finest grid against
+//!   20 in 3 solves (and 13 under displacement control).
 
 use wedgecontact_kernel::Par;
 
@@ -42,17 +49,28 @@ pub fn run(prob: &Problem, ctl: &Control, params: &Params, q0: Option<&[f64]>) -
         };
         drive(&method, ctl, q0)
     } else {
-        let method = ActiveSet {
-            prob,
-            par: ctl.par,
-            tol: ctl.residual_tol,
-            patience: params.active_set_patience,
-            precond: params
-                .active_set_precond
-                .then(|| SqrtLaplacian::new(prob.op.grid())),
-        };
-        drive(&method, ctl, q0)
+        drive(&ActiveSet::new(prob, ctl, params, None), ctl, q0)
     }
+}
+
+/// The bare problem under force control: the active-set method with the
+/// constraint `sum q = load` (pressures in the units of `q`, so `load` is the
+/// force over the cell area). `prob.g` is the gap at `delta = 0`; `delta`,
+/// the multiplier of the constraint, is returned with the outcome: on the
+/// contact set `C q - g = delta` (Polonsky & Keer, Wear 243 (2000) 101,
+/// force-controlled form). One run replaces the outer search on `delta`.
+/// The start `q0` (any non-negative pressure with a positive sum on the
+/// allowed nodes) is rescaled to the load.
+pub fn run_force(
+    prob: &Problem,
+    ctl: &Control,
+    params: &Params,
+    q0: &[f64],
+    load: f64,
+) -> Result<(Outcome, f64)> {
+    let method = ActiveSet::new(prob, ctl, params, Some(load));
+    let out = drive(&method, ctl, Some(q0))?;
+    Ok((out, method.delta.get()))
 }
 
 fn norm2(v: &[f64]) -> f64 {
@@ -184,6 +202,11 @@ struct ActiveSet<'a> {
     patience: usize,
     /// Preconditioner of the CG on the contact set (`None`: plain PK).
     precond: Option<SqrtLaplacian>,
+    /// Force control: `sum q` held at this value, `delta` an unknown and
+    /// `prob.g` the gap at `delta = 0` ([`run_force`]).
+    load: Option<f64>,
+    /// `delta` of the last state handed out ([`Iteration::pressure`]).
+    delta: std::cell::Cell<f64>,
 }
 
 /// Pressure, `C q`, the conjugate direction and its memory, the residual.
@@ -194,13 +217,62 @@ struct ActiveState {
     g_old: f64,
     conjugate: bool,
     r: f64,
+    /// The indentation under force control (0 otherwise).
+    delta: f64,
 }
 
-impl ActiveSet<'_> {
-    /// `C q` afresh, and the residual.
+impl<'a> ActiveSet<'a> {
+    fn new(prob: &'a Problem<'a>, ctl: &Control, params: &Params, load: Option<f64>) -> Self {
+        ActiveSet {
+            prob,
+            par: ctl.par,
+            tol: ctl.residual_tol,
+            patience: params.active_set_patience,
+            precond: params
+                .active_set_precond
+                .then(|| SqrtLaplacian::new(prob.op.grid())),
+            load,
+            delta: std::cell::Cell::new(0.0),
+        }
+    }
+
+    /// `C q` afresh, `delta` (under force control) and the residual.
     fn fresh(&self, s: &mut ActiveState) {
         s.cq = self.prob.op.mul(&s.q, self.par);
-        s.r = self.prob.residual(&s.q, &s.cq);
+        self.rescore(s);
+    }
+
+    /// `delta` and the residual from `q` and `C q`. Under force control
+    /// `delta` is the mean of `C q - g` over the contact set (where the
+    /// solution has it constant), and the residual is that of the gap
+    /// `g + delta`.
+    fn rescore(&self, s: &mut ActiveState) {
+        if self.load.is_none() {
+            s.r = self.prob.residual(&s.q, &s.cq);
+            return;
+        }
+        let prob = self.prob;
+        let (sum, count) = (0..s.q.len())
+            .filter(|&p| s.q[p] > 0.0)
+            .fold((0.0, 0usize), |(a, c), p| (a + s.cq[p] - prob.g[p], c + 1));
+        s.delta = if count > 0 { sum / count as f64 } else { 0.0 };
+        let g: Vec<f64> = prob.g.iter().map(|g| g + s.delta).collect();
+        s.r = Problem { g: &g, ..*prob }.residual(&s.q, &s.cq);
+    }
+
+    /// Scale the allowed pressures to the load (force control; else no-op).
+    /// `false` when none is positive.
+    fn to_load(&self, q: &mut [f64]) -> bool {
+        let Some(load) = self.load else {
+            return true;
+        };
+        let sum: f64 = q.iter().sum();
+        if sum.is_nan() || sum <= 0.0 {
+            return false;
+        }
+        let f = load / sum;
+        q.iter_mut().for_each(|v| *v *= f);
+        true
     }
 }
 
@@ -216,6 +288,14 @@ impl Iteration for ActiveSet<'_> {
                 .collect(),
             None => vec![0.0; n],
         };
+        let mut q = q;
+        if !self.to_load(&mut q) {
+            // Force control from nothing: the load spread over the allowed nodes.
+            q = (0..n)
+                .map(|p| f64::from(u8::from(prob.allowed(p))))
+                .collect();
+            self.to_load(&mut q);
+        }
         let mut s = ActiveState {
             q,
             cq: Vec::new(),
@@ -223,6 +303,7 @@ impl Iteration for ActiveSet<'_> {
             g_old: 1.0,
             conjugate: false,
             r: f64::NAN,
+            delta: 0.0,
         };
         self.fresh(&mut s);
         s
@@ -236,8 +317,9 @@ impl Iteration for ActiveSet<'_> {
         let prob = self.prob;
         let n = prob.g.len();
         let q = &mut s.q;
-        // u: the gap C q - g (the gradient of the energy)
-        let u: Vec<f64> = (0..n).map(|p| s.cq[p] - prob.g[p]).collect();
+        // u: the gap C q - g (the gradient of the energy); under force
+        // control of the gap g + delta, which sums to 0 over the contact set.
+        let u: Vec<f64> = (0..n).map(|p| s.cq[p] - prob.g[p] - s.delta).collect();
         if q.iter().all(|&v| v <= 0.0) {
             // Nothing in contact: a safe under-estimate where the gap is closed.
             let c = prob.op.norm_inf();
@@ -259,6 +341,16 @@ impl Iteration for ActiveSet<'_> {
                 m.apply(&ua, &mut z, self.par);
                 z
             }
+        };
+        // Force control: the direction keeps sum q (zero mean on the contact set).
+        let z = if self.load.is_some() {
+            let (sum, count) = (0..n)
+                .filter(|&p| q[p] > 0.0)
+                .fold((0.0, 0usize), |(a, c), p| (a + z[p], c + 1));
+            let mean = sum / count.max(1) as f64;
+            z.iter().map(|v| v - mean).collect()
+        } else {
+            z
         };
         let g_new: f64 = (0..n).filter(|&p| q[p] > 0.0).map(|p| u[p] * z[p]).sum();
         let ratio = if s.conjugate { g_new / s.g_old } else { 0.0 };
@@ -296,22 +388,29 @@ impl Iteration for ActiveSet<'_> {
             }
         }
         if unclipped && s.conjugate {
-            // The contact set held: update `C q` without a matvec; a state
-            // that meets the tolerance is judged on a fresh one.
+            // The contact set held (and with it sum q): update `C q` without
+            // a matvec; a state that meets the tolerance is judged on a fresh one.
             for (c, r) in s.cq.iter_mut().zip(&rt) {
                 *c -= tau * r;
             }
-            s.r = prob.residual(&s.q, &s.cq);
+            self.rescore(s);
             if s.r <= self.tol {
                 self.fresh(s);
             }
         } else {
+            // Clipped or entering nodes changed sum q: back to the load
+            // (which restarts the CG, as the changed set already does).
+            s.conjugate &= self.load.is_none();
+            if !self.to_load(&mut s.q) {
+                return false;
+            }
             self.fresh(s);
         }
         true
     }
 
     fn pressure(&self, s: ActiveState) -> Vec<f64> {
+        self.delta.set(s.delta);
         s.q
     }
 
