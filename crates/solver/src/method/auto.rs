@@ -7,7 +7,21 @@
 //! (the threshold is [`Params::picard_first_below`]); otherwise Newton goes first. The
 //! fallback after Newton is Picard damped by `omega = 2 / (2 + L)`: the damped
 //! map's Jacobian `I - omega (I + C D)` has spectrum in `[1 - omega (1 + L), 1 - omega]`
-//! (`C D` is similar to an SPD matrix), so it contracts for every `A > 0`.
+//! (`C D` is similar to an SPD matrix), so it contracts for every `A > 0`,
+//! but its rate `1 - omega` is useless for a stiff coating (`L >> 1`).
+//!
+//! A stiff coating (large `L`: the coating displacement `A q^beta` small
+//! against the elastic `C q`) defeats coated Newton from its cold start:
+//! `v = A q^beta` is tiny, `q(v) = (v / A)^(1/beta)` so steep that the
+//! Newton model holds only for tiny relative changes of `v`, and the line
+//! search on `||F||_2` accepts steps of `t ~ 1e-16` (clamped Table 1 scene,
+//! `h = 1/8`: stagnant from `A = 3e-5` down). Its solution is `O(A)` from the
+//! bare one, so for `L` above [`Params::bare_start_above`] a cold run
+//! first solves the bare problem ([`Scheme::BareStart`]) and starts Newton
+//! from it through the coating lift ([`Problem::coating_lift`]), which is
+//! then `O(A)` from the solution in `v` too. Every plan for `A > 0` under
+//! `auto` holds Newton from the given start, Newton from the bare start and
+//! damped Picard, in the order the estimate suggests.
 
 use super::{
     newton, picard, Attempt, Control, Method, Outcome, Params, Problem, Scheme, Termination,
@@ -60,26 +74,67 @@ pub fn solve(
             range: "> 0 for method picard (use newton or auto for the bare wedge)".into(),
         });
     }
+    // `A q^beta <= g` bounds the pressure by `(max g / A)^(1/beta)`: below
+    // the smallest normal f64 no pressure of the solution is representable.
+    let gmax = prob.g_max();
+    if !bare && gmax > 0.0 && (gmax / prob.compliance).powf(1.0 / prob.beta) < f64::MIN_POSITIVE {
+        return Err(SolverError::InvalidInput {
+            name: "compliance",
+            value: prob.compliance,
+            range: format!(
+                "small enough that (max g / A)^(1/beta) >= {:e} (beta = {}, max g = {gmax:e}): \
+                 beyond it every pressure is below the range of f64",
+                f64::MIN_POSITIVE,
+                prob.beta
+            ),
+        });
+    }
     let l = contraction_estimate(prob);
     let newton = if bare {
         Scheme::ActiveSet
     } else {
         Scheme::Newton
     };
+    // A cold stiff run goes through the bare start first; under `auto` every
+    // coated plan holds both Newton starts.
+    let stiff = !bare && l > params.bare_start_above;
+    use Scheme::{BareStart, DampedPicard, Newton, Picard};
     let plan: Vec<Scheme> = match method {
-        Method::Picard => vec![Scheme::Picard],
+        Method::Picard => vec![Picard],
+        Method::Newton if stiff => vec![BareStart, Newton],
         Method::Newton => vec![newton],
         Method::Auto if bare => vec![newton],
-        Method::Auto if l < params.picard_first_below => vec![Scheme::Picard, Scheme::Newton],
-        Method::Auto => vec![Scheme::Newton, Scheme::DampedPicard],
+        Method::Auto if l < params.picard_first_below => vec![Picard, Newton],
+        Method::Auto if stiff => vec![BareStart, Newton, Newton, DampedPicard],
+        Method::Auto => vec![Newton, BareStart, Newton, DampedPicard],
     };
     let mut attempts = Vec::new();
     let (mut iterations, mut residual) = (0, f64::INFINITY);
+    // The start of the next run: `q0`, or a converged bare start for the
+    // Newton run right after it (then `q0` again); a failed bare start skips
+    // that run. A bare start is judged on the coated problem: it is the
+    // result when its pressure meets the tolerance there.
+    let mut bare_q: Option<Vec<f64>> = None;
+    let mut skip = false;
     for scheme in plan {
+        if std::mem::take(&mut skip) {
+            continue;
+        }
+        let start = bare_q.take();
+        let start = start.as_deref().or(q0);
         let out = match scheme {
-            Scheme::Picard => picard::run(prob, ctl, &params.picard, q0, 1.0)?,
-            Scheme::DampedPicard => picard::run(prob, ctl, &params.picard, q0, 2.0 / (2.0 + l))?,
-            Scheme::Newton | Scheme::ActiveSet => newton::run(prob, ctl, params, q0)?,
+            Picard => picard::run(prob, ctl, &params.picard, start, 1.0)?,
+            DampedPicard => picard::run(prob, ctl, &params.picard, start, 2.0 / (2.0 + l))?,
+            Newton | Scheme::ActiveSet => newton::run(prob, ctl, params, start)?,
+            BareStart => {
+                let mut out = newton::run(&prob.bare(), ctl, params, start)?;
+                if out.termination == Termination::Converged {
+                    // judged on the coated problem from here on
+                    let r = prob.residual(&out.q, &prob.op.mul(&out.q, ctl.par));
+                    out.residuals.push(r);
+                }
+                out
+            }
         };
         let last = out.residuals.last().copied().unwrap_or(f64::INFINITY);
         attempts.push(Attempt {
@@ -91,8 +146,21 @@ pub fn solve(
             h: prob.op.grid().h,
         });
         iterations += out.iterations;
+        let converged = out.termination == Termination::Converged;
+        if scheme == BareStart {
+            if !converged {
+                skip = true;
+                continue;
+            }
+            if last > ctl.residual_tol {
+                residual = residual.min(last);
+                bare_q = Some(out.q);
+                continue;
+            }
+            // The coating is below the tolerance: the bare solution is the result.
+        }
         residual = residual.min(last);
-        if out.termination == Termination::Converged {
+        if converged {
             return Ok(Choice {
                 outcome: out,
                 attempts,
@@ -107,6 +175,17 @@ pub fn solve(
         hint: if method == Method::Picard {
             "Picard needs a contraction (large compliance, small delta): try method newton or auto"
                 .into()
+        } else if !bare
+            && prob.compliance * f64::MIN_POSITIVE.powf(prob.beta) > ctl.residual_tol * prob.scale()
+        {
+            // A node whose pressure underflows to 0 may still carry a coating
+            // displacement up to `A MIN_POSITIVE^beta`, which the residual sees.
+            format!(
+                "the coating's pressures span more than f64 holds (A * {:e}^beta = {:.1e} exceeds \
+                 the residual tolerance): use a smaller compliance or a larger beta",
+                f64::MIN_POSITIVE,
+                prob.compliance * f64::MIN_POSITIVE.powf(prob.beta)
+            )
         } else {
             "raise max_iter or use a coarser h".into()
         },

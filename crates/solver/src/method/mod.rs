@@ -122,6 +122,14 @@ impl Control {
 }
 
 impl Problem<'_> {
+    /// The same problem without the coating (`A = 0`).
+    pub(crate) fn bare(&self) -> Problem<'_> {
+        Problem {
+            compliance: 0.0,
+            ..*self
+        }
+    }
+
     /// True when node `p` may carry pressure.
     pub fn allowed(&self, p: usize) -> bool {
         match self.mask {
@@ -186,6 +194,26 @@ impl Problem<'_> {
                     (v / self.compliance).powf(b0)
                 } else {
                     0.0
+                }
+            })
+            .collect()
+    }
+
+    /// The coating lift of a warm pressure `q` (`cq = C q`): `v = A q^beta`
+    /// where `q > 0`, so that `q(v) = q` there, and `min(g - C q, 0)`
+    /// elsewhere. It is exact where the coating law is, whatever the elastic
+    /// misfit; the elastic lift `g - C q` ([`Self::v_from_pressure`]) is
+    /// exact where `C q` is. For a stiff coating `v` is tiny against `g`, and
+    /// the elastic lift of a coarse grid's pressure puts it wrong by the whole
+    /// misfit: measured on the clamped scene, `A = 3e-4`, at `h = 1/16` from
+    /// `1/8`, `max v` 1.2e-3 against 7e-5, `max q(v)` 29 against 0.027.
+    pub(crate) fn coating_lift(&self, q: &[f64], cq: &[f64]) -> Vec<f64> {
+        (0..q.len())
+            .map(|p| {
+                if q[p] > 0.0 && self.allowed(p) {
+                    self.compliance * q[p].powf(self.beta)
+                } else {
+                    (self.g[p] - cq[p]).min(0.0)
                 }
             })
             .collect()

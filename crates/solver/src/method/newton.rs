@@ -102,8 +102,31 @@ impl Coated<'_> {
 impl Iteration for Coated<'_> {
     type State = CoatedState;
 
+    /// Cold: [`Problem::v_from_pressure`]. Warm: of the elastic lift `g - C q0`
+    /// and the coating lift ([`Problem::coating_lift`]), the one with the
+    /// smaller `||F||_2`.
     fn init(&self, q0: Option<&[f64]>) -> CoatedState {
-        self.scored(self.state(self.prob.v_from_pressure(q0, self.par)))
+        let prob = self.prob;
+        let Some(q0) = q0 else {
+            return self.scored(self.state(prob.v_from_pressure(None, self.par)));
+        };
+        let cq0 = prob.op.mul(q0, self.par);
+        let elastic = self.state((0..q0.len()).map(|p| prob.g[p] - cq0[p]).collect());
+        let coating = self.state(prob.coating_lift(q0, &cq0));
+        // A lift whose q(v) overflows has a NaN merit: it loses.
+        let merit = |s: &CoatedState| {
+            let m = norm2(&s.f);
+            if m.is_nan() {
+                f64::INFINITY
+            } else {
+                m
+            }
+        };
+        if merit(&coating) < merit(&elastic) {
+            self.scored(coating)
+        } else {
+            self.scored(elastic)
+        }
     }
 
     fn residual(&self, s: &CoatedState) -> f64 {

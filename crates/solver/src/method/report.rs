@@ -16,6 +16,12 @@ pub enum Scheme {
     Newton,
     /// Polonsky-Keer projected CG on the contact set (`A = 0`).
     ActiveSet,
+    /// The bare problem (`A = 0`, [`Scheme::ActiveSet`]) solved as the start
+    /// of the coated Newton run after it (continuation from `A = 0`, for a
+    /// stiff coating). Converged, its residual is the coated problem's at the
+    /// bare pressure, and the bare pressure is the result when that meets the
+    /// tolerance (a coating below rounding); else the bare problem's.
+    BareStart,
 }
 
 impl Scheme {
@@ -23,7 +29,7 @@ impl Scheme {
     pub fn method(self) -> Method {
         match self {
             Scheme::Picard | Scheme::DampedPicard => Method::Picard,
-            Scheme::Newton | Scheme::ActiveSet => Method::Newton,
+            Scheme::Newton | Scheme::ActiveSet | Scheme::BareStart => Method::Newton,
         }
     }
 }
@@ -67,6 +73,7 @@ impl Attempt {
             }
             Scheme::Newton => "newton".to_string(),
             Scheme::ActiveSet => "newton (bare: projected CG active set)".to_string(),
+            Scheme::BareStart => "bare start (projected CG active set at A = 0)".to_string(),
         };
         format!(
             "{label}: {:?} after {} iterations, residual {:.2e} (L = {:.3})",
