@@ -166,7 +166,7 @@ fn a_cold_stiff_solve_starts_from_the_bare_solution() {
     let cache = KernelCache::new();
     let mut opts = at(0.125, &cache);
     opts.method = Method::Newton;
-    opts.params.bare_start_above = f64::INFINITY;
+    opts.params.stiff_above = f64::INFINITY;
     let s = scene(Face::Clamped, 1e-6, 0.4);
     let Err(SolverError::Convergence { attempts, .. }) = solve(&s, &opts) else {
         panic!("cold Newton converged at A = 1e-6: the bare start is not needed");
@@ -265,4 +265,26 @@ fn tolerance_driven_stiff_solve_meets_its_tolerance() {
         "{:e} vs {actual:e}",
         sol.error_estimate
     );
+}
+
+#[test]
+fn stiff_solves_are_the_same_on_one_and_two_threads() {
+    // The bare start, the spectral preconditioner and Newton, above the
+    // work threshold at h = 1/32.
+    let s = scene(Face::Clamped, 1e-4, 0.4);
+    let run = |par: Par| {
+        let opts = SolveOptions {
+            par,
+            ..at(1.0 / 32.0, &KernelCache::new())
+        };
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(2)
+            .build()
+            .unwrap()
+            .install(|| solve(&s, &opts).unwrap())
+    };
+    let (seq, par) = (run(Par::Seq), run(Par::Rayon));
+    assert_eq!(seq.attempts.first().unwrap().method, Scheme::BareStart);
+    assert_eq!(seq.pressure, par.pressure);
+    assert_eq!(seq.force, par.force);
 }

@@ -16,7 +16,7 @@
 //! Newton model holds only for tiny relative changes of `v`, and the line
 //! search on `||F||_2` accepts steps of `t ~ 1e-16` (clamped Table 1 scene,
 //! `h = 1/8`: stagnant from `A = 3e-5` down). Its solution is `O(A)` from the
-//! bare one, so for `L` above [`Params::bare_start_above`] a cold run
+//! bare one, so for `L` above [`Params::stiff_above`] a run
 //! first solves the bare problem ([`Scheme::BareStart`]) and starts Newton
 //! from it through the coating lift ([`Problem::coating_lift`]), which is
 //! then `O(A)` from the solution in `v` too. Every plan for `A > 0` under
@@ -95,9 +95,10 @@ pub fn solve(
     } else {
         Scheme::Newton
     };
-    // A cold stiff run goes through the bare start first; under `auto` every
-    // coated plan holds both Newton starts.
-    let stiff = !bare && l > params.bare_start_above;
+    // A stiff run goes through the bare start first, warm or cold (a warm
+    // start from a coarser grid is off by more than the coating displacement);
+    // under `auto` every coated plan holds both Newton starts.
+    let stiff = !bare && l > params.stiff_above;
     use Scheme::{BareStart, DampedPicard, Newton, Picard};
     let plan: Vec<Scheme> = match method {
         Method::Picard => vec![Picard],

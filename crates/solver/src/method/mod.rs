@@ -279,6 +279,25 @@ pub(crate) fn pcg(
     rtol: f64,
     max_iter: usize,
 ) -> Option<usize> {
+    let jacobi = |r: &[f64], z: &mut [f64]| {
+        for i in 0..r.len() {
+            z[i] = r[i] / precond[i];
+        }
+    };
+    pcg_with(apply, &jacobi, mask, b, x, rtol, max_iter)
+}
+
+/// [`pcg`] with the preconditioner `z = P r` given as an operator (SPD on
+/// the masked nodes; `r` is zero off them, and `z` is read only on them).
+pub(crate) fn pcg_with(
+    apply: &dyn Fn(&[f64], &mut [f64]),
+    precond: &dyn Fn(&[f64], &mut [f64]),
+    mask: &[bool],
+    b: &[f64],
+    x: &mut [f64],
+    rtol: f64,
+    max_iter: usize,
+) -> Option<usize> {
     let n = b.len();
     let dot =
         |a: &[f64], b: &[f64]| -> f64 { (0..n).filter(|&i| mask[i]).map(|i| a[i] * b[i]).sum() };
@@ -297,8 +316,9 @@ pub(crate) fn pcg(
     let mut r: Vec<f64> = (0..n)
         .map(|i| if mask[i] { b[i] - ax[i] } else { 0.0 })
         .collect();
-    let mut z: Vec<f64> = (0..n).map(|i| r[i] / precond[i]).collect();
-    let mut p = z.clone();
+    let mut z = vec![0.0; n];
+    precond(&r, &mut z);
+    let mut p: Vec<f64> = (0..n).map(|i| if mask[i] { z[i] } else { 0.0 }).collect();
     let mut rz = dot(&r, &z);
     let mut ap = vec![0.0; n];
     for it in 0..=max_iter {
@@ -318,9 +338,9 @@ pub(crate) fn pcg(
             if mask[i] {
                 x[i] += a * p[i];
                 r[i] -= a * ap[i];
-                z[i] = r[i] / precond[i];
             }
         }
+        precond(&r, &mut z);
         let rz_new = dot(&r, &z);
         let beta = rz_new / rz;
         rz = rz_new;

@@ -26,9 +26,10 @@
 
 use wedgecontact_kernel::Par;
 
+use super::auto;
 use super::driver::{drive, Iteration};
 use super::precond::SqrtLaplacian;
-use super::{pcg, Control, NewtonParams, Outcome, Params, Problem};
+use super::{pcg, pcg_with, Control, NewtonParams, Outcome, Params, Problem};
 use crate::error::Result;
 
 /// Newton for `prob` from the pressure `q0` (or a cold start): coated for
@@ -39,6 +40,8 @@ pub fn run(prob: &Problem, ctl: &Control, params: &Params, q0: Option<&[f64]>) -
             prob,
             par: ctl.par,
             params: &params.newton,
+            spectral: (auto::contraction_estimate(prob) > params.stiff_above)
+                .then(|| SqrtLaplacian::new(prob.op.grid())),
         };
         drive(&method, ctl, q0)
     } else {
@@ -64,6 +67,10 @@ struct Coated<'a> {
     prob: &'a Problem<'a>,
     par: Par,
     params: &'a NewtonParams,
+    /// For a stiff coating: the inner CG is preconditioned by `T M T`
+    /// (`M` the square root of the grid Laplacian, `T = diag(sqrt(c_pp / (c_pp
+    /// + 1/d_p)))`) instead of the diagonal.
+    spectral: Option<SqrtLaplacian>,
 }
 
 /// The Hammerstein variable, its pressure, `C q` and `F(v)`.
@@ -170,7 +177,29 @@ impl Iteration for Coated<'_> {
         let rhs: Vec<f64> = s.f.iter().map(|f| -f).collect();
         let mut ds = vec![0.0; n];
         let rtol = (1e-2 * s.r).clamp(1e-14, 1e-3);
-        if pcg(&apply, &precond, &mask, &rhs, &mut ds, rtol, 20 * n.max(50)).is_none() {
+        let its = match &self.spectral {
+            None => pcg(&apply, &precond, &mask, &rhs, &mut ds, rtol, 20 * n.max(50)),
+            Some(m) => {
+                let t: Vec<f64> = (0..n)
+                    .map(|p| {
+                        if mask[p] {
+                            (prob.op.diag(p) / precond[p]).sqrt()
+                        } else {
+                            0.0
+                        }
+                    })
+                    .collect();
+                let tmt = |r: &[f64], z: &mut [f64]| {
+                    let tr: Vec<f64> = (0..n).map(|p| t[p] * r[p]).collect();
+                    m.apply(&tr, z, self.par);
+                    for p in 0..n {
+                        z[p] *= t[p];
+                    }
+                };
+                pcg_with(&apply, &tmt, &mask, &rhs, &mut ds, rtol, 20 * n.max(50))
+            }
+        };
+        if its.is_none() {
             return false;
         }
         let cs = prob.op.mul(&ds, self.par);
