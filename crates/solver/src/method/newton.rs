@@ -36,12 +36,12 @@ use crate::error::Result;
 /// `A > 0`, the bare active-set method for `A = 0`.
 pub fn run(prob: &Problem, ctl: &Control, params: &Params, q0: Option<&[f64]>) -> Result<Outcome> {
     if prob.compliance > 0.0 {
+        let l = auto::contraction_estimate(prob);
         let method = Coated {
             prob,
             par: ctl.par,
             params: &params.newton,
-            spectral: (auto::contraction_estimate(prob) > params.stiff_above)
-                .then(|| SqrtLaplacian::new(prob.op.grid())),
+            spectral: (l > params.spectral_above).then(|| SqrtLaplacian::new(prob.op.grid())),
         };
         drive(&method, ctl, q0)
     } else {
@@ -111,7 +111,10 @@ impl Iteration for Coated<'_> {
 
     /// Cold: [`Problem::v_from_pressure`]. Warm: of the elastic lift `g - C q0`
     /// and the coating lift ([`Problem::coating_lift`]), the one with the
-    /// smaller `||F||_2`.
+    /// smaller `||F||_2` (one more matvec). The coating lift wins from a bare
+    /// start, and from a coarser grid's pressure where the elastic misfit is
+    /// large against `A q^beta` (clamped, `beta = 0.99`, `A = 3e-4`: with the
+    /// elastic lift Newton stagnated from `h = 1/16` on).
     fn init(&self, q0: Option<&[f64]>) -> CoatedState {
         let prob = self.prob;
         let Some(q0) = q0 else {

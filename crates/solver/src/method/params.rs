@@ -8,7 +8,7 @@ use serde::{Deserialize, Serialize};
 /// use wedgecontact_solver::method::Params;
 /// let p = Params::default();
 /// assert_eq!((p.picard.patience, p.newton.patience, p.active_set_patience), (50, 50, 300));
-/// assert_eq!((p.picard_first_below, p.stiff_above), (0.5, 1e5));
+/// assert_eq!((p.picard_first_below, p.stiff_above, p.spectral_above), (0.5, 1e6, 1e4));
 /// assert!(p.active_set_precond);
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -29,11 +29,14 @@ pub struct Params {
     /// `auto` runs Picard first when the contraction estimate `L` is below
     /// this (default 0.5), else Newton first ([`crate::method::auto`]).
     pub picard_first_below: f64,
-    /// The coating is stiff when `L` is above this (default 1e5): coated
-    /// Newton then starts from the bare solution
-    /// ([`crate::method::Scheme::BareStart`], [`crate::method::auto`]) and
-    /// preconditions its inner CG spectrally ([`crate::method::newton`]).
+    /// The coating is stiff when the contraction estimate `L` is above this
+    /// (default 1e6): coated Newton then starts from the bare solution
+    /// ([`crate::method::Scheme::BareStart`], [`crate::method::auto`]).
     pub stiff_above: f64,
+    /// Coated Newton preconditions its inner CG by the square root of the
+    /// grid Laplacian when `L` is above this (default 1e4), else by the
+    /// diagonal ([`crate::method::newton`]).
+    pub spectral_above: f64,
 }
 
 /// Picard's thresholds.
@@ -86,7 +89,8 @@ impl Default for Params {
             active_set_patience: 300,
             active_set_precond: true,
             picard_first_below: 0.5,
-            stiff_above: 1e5,
+            stiff_above: 1e6,
+            spectral_above: 1e4,
         }
     }
 }
