@@ -5,8 +5,8 @@
     python3 scripts/honesty.py run  [--only NAME ...]   # the study: docs/study/honesty.{md,json}
     python3 scripts/honesty.py budget                   # Table 1 time: kernel tol from tol vs 1e-10
 
-For each scene of ``SCENES`` (every face; bare, thin coating ``A <= 0.1`` and
-coated; ``lam`` close to ``eps``; apertures other than 90 degrees) and each
+For each scene of ``SCENES`` (every face; bare, thin coating ``A <= 0.1``, stiff
+coating ``A <= 3e-4`` and coated; ``lam`` close to ``eps``; apertures other than 90 degrees) and each
 ``tol`` in 1e-3, 3e-4, 1e-4, ``run`` calls ``wc.solve(scene, tol=tol)`` and
 reports ``actual / tol`` and ``estimate / actual``, ``actual`` being the
 relative error of the returned ``P`` against the scene's reference. The goal:
@@ -54,6 +54,9 @@ SCENES: Dict[str, Dict[str, Any]] = {
     "C bare": dict(face="free", compliance=0.0),
     "C thin 0.1": dict(face="free", compliance=0.1),
     "C coated 0.3": dict(face="free", compliance=0.3),
+    # stiff coatings: P within O(A) of the bare P, bare-like edges at these h
+    "A stiff 1e-5": dict(face="sliding", compliance=1e-5),
+    "B stiff 3e-4": dict(face="clamped", compliance=3e-4),
     "C bare 120deg lam 0.75": dict(
         face="free", compliance=0.0, alpha=2 * PI / 3, lam=0.75, delta=0.03
     ),

@@ -16,8 +16,9 @@ class Attempt:
     Attributes
     ----------
     method : str
-        ``"picard"``, ``"damped_picard"``, ``"newton"`` or ``"active_set"``
-        (the bare projected-CG active set).
+        ``"picard"``, ``"damped_picard"``, ``"newton"``, ``"active_set"``
+        (the bare projected-CG active set) or ``"bare_start"`` (the bare
+        problem solved as the start of coated Newton, for a stiff coating).
     termination : str
         ``"converged"``, ``"diverged"``, ``"stagnated"`` or ``"max_iter"``.
     iterations : int

@@ -10,18 +10,30 @@
 //! (`C D` is similar to an SPD matrix), so it contracts for every `A > 0`,
 //! but its rate `1 - omega` is useless for a stiff coating (`L >> 1`).
 //!
-//! A stiff coating (large `L`: the coating displacement `A q^beta` small
-//! against the elastic `C q`) defeats coated Newton from its cold start:
-//! `v = A q^beta` is tiny, `q(v) = (v / A)^(1/beta)` so steep that the
-//! Newton model holds only for tiny relative changes of `v`, and the line
-//! search on `||F||_2` accepts steps of `t ~ 1e-16` (clamped Table 1 scene,
-//! `h = 1/8`: stagnant from `A = 3e-5` down). Its solution is `O(A)` from the
-//! bare one, so for `L` above [`Params::stiff_above`] a run
-//! first solves the bare problem ([`Scheme::BareStart`]) and starts Newton
-//! from it through the coating lift ([`Problem::coating_lift`]), which is
-//! then `O(A)` from the solution in `v` too. Every plan for `A > 0` under
-//! `auto` holds Newton from the given start, Newton from the bare start and
-//! damped Picard, in the order the estimate suggests.
+//! A stiff coating (large `L`, which is about the ratio of the elastic
+//! displacement `C q` to the coating's `A q^beta`) defeats coated Newton in
+//! two ways (clamped Table 1 scene, `tol = 1e-4`, on the old plan): from the
+//! cold start `v = A q^beta` is tiny and `q(v) = (v / A)^(1/beta)` so steep
+//! that the line search on `||F||_2` accepts steps of `t ~ 1e-16` (stagnant
+//! from `A = 3e-5` at `h = 1/8`), and a warm start `v = g - C q0` from a
+//! coarser grid is off by the whole elastic misfit, far more than `v` itself
+//! (`A = 3e-4` at `h = 1/16`: `max q(v)` 29 against 0.027, stagnant). The
+//! solution is `O(A)` from the bare one (`P(0) - P(A) = s_0 A + O(A^2)`),
+//! so for `L` above [`Params::stiff_above`] a run first solves the bare
+//! problem from the given start ([`Scheme::BareStart`], a few projected-CG
+//! steps) and starts Newton from it through the coating lift
+//! (`Problem::coating_lift`), `O(A)` from the solution in `v` too. When the
+//! bare pressure already meets the coated tolerance (a coating below
+//! rounding, `A = 1e-300`) it is the result. Under `auto` every coated plan
+//! holds Newton from the given start, Newton from the bare start and damped
+//! Picard, in the order `L` suggests. Measured (clamped, `tol = 1e-4`, `h =
+//! 1/128`): `A = 3e-4 ... 1e-7` now converge in 0.7-1.0 s with 2-7 Newton
+//! steps on the finest grid; `A = 1e-3` 0.70 s against 1.37 s before.
+//!
+//! A compliance so large that `(max g / A)^(1/beta)` underflows (every
+//! pressure below the range of f64) is refused as invalid input; where only
+//! some pressures underflow (`A MIN_POSITIVE^beta` above the residual
+//! tolerance, e.g. `beta = 0.01`) a failure says so.
 
 use super::{
     newton, picard, Attempt, Control, Method, Outcome, Params, Problem, Scheme, Termination,

@@ -5,7 +5,15 @@
 //!   The Jacobian `I + C D`, `D = diag q'(v)`, is solved on the active set
 //!   `{v > 0}` only: with `s = D dv` there, `(C_AA + D_A^{-1}) s = -F_A` (SPD,
 //!   preconditioned CG), then `dv = -F - C s` everywhere. A backtracking line
-//!   search on `||F||_2` globalises it.
+//!   search on `||F||_2` globalises it. The CG's preconditioner is the
+//!   diagonal, or for a stiff coating (`L` above `Params::spectral_above`,
+//!   where `C` dominates) `T M T`, `M` the square root of the grid Laplacian
+//!   below, `T = diag(sqrt(c_pp / (c_pp + 1 / d_p)))` fading it out where
+//!   the coating term dominates (the contact edge): CG iterations per Newton
+//!   step on the clamped scene at `h = 1/128`, `A = 3e-3`: 16-51 -> 7-16;
+//!   `A = 1e-5`: 54-75 -> 12-18; the diagonal stays for soft coatings (`A =
+//!   0.3`: 5-8 against 18-48). A warm start lifts `q0` into `v` (`Coated`'s
+//!   `init`).
 //! * Bare (`A = 0`): the quadratic program `min q.Cq/2 - g.q, q >= 0` by
 //!   Polonsky-Keer projected conjugate gradients: CG on the contact nodes,
 //!   restarted whenever nodes enter contact, and nodes whose pressure goes
