@@ -50,6 +50,7 @@ pub fn run(prob: &Problem, ctl: &Control, params: &Params, q0: Option<&[f64]>) -
             par: ctl.par,
             params: &params.newton,
             spectral: (l > params.spectral_above).then(|| SqrtLaplacian::new(prob.op.grid())),
+            either_lift: l > params.spectral_above,
         };
         drive(&method, ctl, q0)
     } else {
@@ -79,6 +80,8 @@ struct Coated<'a> {
     /// (`M` the square root of the grid Laplacian, `T = diag(sqrt(c_pp / (c_pp
     /// + 1/d_p)))`) instead of the diagonal.
     spectral: Option<SqrtLaplacian>,
+    /// A warm start may take the coating lift (`L` above `spectral_above`).
+    either_lift: bool,
 }
 
 /// The Hammerstein variable, its pressure, `C q` and `F(v)`.
@@ -117,16 +120,20 @@ impl Coated<'_> {
 impl Iteration for Coated<'_> {
     type State = CoatedState;
 
-    /// Cold: [`Problem::v_from_pressure`]. Warm: of the elastic lift `g - C q0`
-    /// and the coating lift ([`Problem::coating_lift`]), the one with the
-    /// smaller `||F||_2` (one more matvec). The coating lift wins from a bare
-    /// start, and from a coarser grid's pressure where the elastic misfit is
-    /// large against `A q^beta` (clamped, `beta = 0.99`, `A = 3e-4`: with the
-    /// elastic lift Newton stagnated from `h = 1/16` on).
+    /// Cold, or warm for a soft coating: [`Problem::v_from_pressure`]. Warm
+    /// for a firmer one (`either_lift`): of the elastic lift `g - C q0` and
+    /// the coating lift ([`Problem::coating_lift`]), the one with the smaller
+    /// `||F||_2` (one more matvec). The coating lift wins from a bare start,
+    /// and from a coarser grid's pressure where the elastic misfit is large
+    /// against `A q^beta` (clamped, `beta = 0.99`, `A = 3e-4`: with the
+    /// elastic lift Newton stagnated from `h = 1/16` on). For soft coatings
+    /// the elastic lift is kept: the merit picked the coating lift at
+    /// `A = 3e-2` and cost a Newton step on two grids.
     fn init(&self, q0: Option<&[f64]>) -> CoatedState {
         let prob = self.prob;
-        let Some(q0) = q0 else {
-            return self.scored(self.state(prob.v_from_pressure(None, self.par)));
+        let q0 = match q0 {
+            Some(q0) if self.either_lift => q0,
+            q0 => return self.scored(self.state(prob.v_from_pressure(q0, self.par))),
         };
         let cq0 = prob.op.mul(q0, self.par);
         let elastic = self.state((0..q0.len()).map(|p| prob.g[p] - cq0[p]).collect());

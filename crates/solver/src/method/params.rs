@@ -33,9 +33,10 @@ pub struct Params {
     /// (default 1e6): coated Newton then starts from the bare solution
     /// ([`crate::method::Scheme::BareStart`], [`crate::method::auto`]).
     pub stiff_above: f64,
-    /// Coated Newton preconditions its inner CG by the square root of the
-    /// grid Laplacian when `L` is above this (default 1e4), else by the
-    /// diagonal ([`crate::method::newton`]).
+    /// Above this `L` (default 1e4) coated Newton preconditions its inner CG
+    /// by the square root of the grid Laplacian instead of the diagonal, and
+    /// a warm start takes the better of the elastic and coating lifts instead
+    /// of the elastic one ([`crate::method::newton`]).
     pub spectral_above: f64,
 }
 
