@@ -122,6 +122,14 @@ impl Control {
 }
 
 impl Problem<'_> {
+    /// The same problem without the coating (`A = 0`).
+    pub(crate) fn bare(&self) -> Problem<'_> {
+        Problem {
+            compliance: 0.0,
+            ..*self
+        }
+    }
+
     /// True when node `p` may carry pressure.
     pub fn allowed(&self, p: usize) -> bool {
         match self.mask {
@@ -191,6 +199,26 @@ impl Problem<'_> {
             .collect()
     }
 
+    /// The coating lift of a warm pressure `q` (`cq = C q`): `v = A q^beta`
+    /// where `q > 0`, so that `q(v) = q` there, and `min(g - C q, 0)`
+    /// elsewhere. It is exact where the coating law is, whatever the elastic
+    /// misfit; the elastic lift `g - C q` ([`Self::v_from_pressure`]) is
+    /// exact where `C q` is. For a stiff coating `v` is tiny against `g`, and
+    /// the elastic lift of a coarse grid's pressure puts it wrong by the whole
+    /// misfit: measured on the clamped scene, `A = 3e-4`, at `h = 1/16` from
+    /// `1/8`, `max v` 1.2e-3 against 7e-5, `max q(v)` 29 against 0.027.
+    pub(crate) fn coating_lift(&self, q: &[f64], cq: &[f64]) -> Vec<f64> {
+        (0..q.len())
+            .map(|p| {
+                if q[p] > 0.0 && self.allowed(p) {
+                    self.compliance * q[p].powf(self.beta)
+                } else {
+                    (self.g[p] - cq[p]).min(0.0)
+                }
+            })
+            .collect()
+    }
+
     /// Start for the Hammerstein variable: `v = g - C q` from a warm pressure;
     /// cold, the scaled `v = theta g` that best balances `v + C q(v) = g`.
     pub(crate) fn v_from_pressure(&self, q: Option<&[f64]>, par: Par) -> Vec<f64> {
@@ -251,6 +279,25 @@ pub(crate) fn pcg(
     rtol: f64,
     max_iter: usize,
 ) -> Option<usize> {
+    let jacobi = |r: &[f64], z: &mut [f64]| {
+        for i in 0..r.len() {
+            z[i] = r[i] / precond[i];
+        }
+    };
+    pcg_with(apply, &jacobi, mask, b, x, rtol, max_iter)
+}
+
+/// [`pcg`] with the preconditioner `z = P r` given as an operator (SPD on
+/// the masked nodes; `r` is zero off them, and `z` is read only on them).
+pub(crate) fn pcg_with(
+    apply: &dyn Fn(&[f64], &mut [f64]),
+    precond: &dyn Fn(&[f64], &mut [f64]),
+    mask: &[bool],
+    b: &[f64],
+    x: &mut [f64],
+    rtol: f64,
+    max_iter: usize,
+) -> Option<usize> {
     let n = b.len();
     let dot =
         |a: &[f64], b: &[f64]| -> f64 { (0..n).filter(|&i| mask[i]).map(|i| a[i] * b[i]).sum() };
@@ -269,8 +316,9 @@ pub(crate) fn pcg(
     let mut r: Vec<f64> = (0..n)
         .map(|i| if mask[i] { b[i] - ax[i] } else { 0.0 })
         .collect();
-    let mut z: Vec<f64> = (0..n).map(|i| r[i] / precond[i]).collect();
-    let mut p = z.clone();
+    let mut z = vec![0.0; n];
+    precond(&r, &mut z);
+    let mut p: Vec<f64> = (0..n).map(|i| if mask[i] { z[i] } else { 0.0 }).collect();
     let mut rz = dot(&r, &z);
     let mut ap = vec![0.0; n];
     for it in 0..=max_iter {
@@ -290,9 +338,9 @@ pub(crate) fn pcg(
             if mask[i] {
                 x[i] += a * p[i];
                 r[i] -= a * ap[i];
-                z[i] = r[i] / precond[i];
             }
         }
+        precond(&r, &mut z);
         let rz_new = dot(&r, &z);
         let beta = rz_new / rz;
         rz = rz_new;

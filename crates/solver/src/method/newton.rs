@@ -5,7 +5,15 @@
 //!   The Jacobian `I + C D`, `D = diag q'(v)`, is solved on the active set
 //!   `{v > 0}` only: with `s = D dv` there, `(C_AA + D_A^{-1}) s = -F_A` (SPD,
 //!   preconditioned CG), then `dv = -F - C s` everywhere. A backtracking line
-//!   search on `||F||_2` globalises it.
+//!   search on `||F||_2` globalises it. The CG's preconditioner is the
+//!   diagonal, or for a stiff coating (`L` above `Params::spectral_above`,
+//!   where `C` dominates) `T M T`, `M` the square root of the grid Laplacian
+//!   below, `T = diag(sqrt(c_pp / (c_pp + 1 / d_p)))` fading it out where
+//!   the coating term dominates (the contact edge): CG iterations per Newton
+//!   step on the clamped scene at `h = 1/128`, `A = 3e-3`: 16-51 -> 7-16;
+//!   `A = 1e-5`: 54-75 -> 12-18; the diagonal stays for soft coatings (`A =
+//!   0.3`: 5-8 against 18-48). A warm start lifts `q0` into `v` (`Coated`'s
+//!   `init`).
 //! * Bare (`A = 0`): the quadratic program `min q.Cq/2 - g.q, q >= 0` by
 //!   Polonsky-Keer projected conjugate gradients: CG on the contact nodes,
 //!   restarted whenever nodes enter contact, and nodes whose pressure goes
@@ -33,19 +41,23 @@
 
 use wedgecontact_kernel::Par;
 
+use super::auto;
 use super::driver::{drive, Iteration};
 use super::precond::SqrtLaplacian;
-use super::{pcg, Control, NewtonParams, Outcome, Params, Problem};
+use super::{pcg, pcg_with, Control, NewtonParams, Outcome, Params, Problem};
 use crate::error::Result;
 
 /// Newton for `prob` from the pressure `q0` (or a cold start): coated for
 /// `A > 0`, the bare active-set method for `A = 0`.
 pub fn run(prob: &Problem, ctl: &Control, params: &Params, q0: Option<&[f64]>) -> Result<Outcome> {
     if prob.compliance > 0.0 {
+        let l = auto::contraction_estimate(prob);
         let method = Coated {
             prob,
             par: ctl.par,
             params: &params.newton,
+            spectral: (l > params.spectral_above).then(|| SqrtLaplacian::new(prob.op.grid())),
+            either_lift: l > params.spectral_above,
         };
         drive(&method, ctl, q0)
     } else {
@@ -82,6 +94,12 @@ struct Coated<'a> {
     prob: &'a Problem<'a>,
     par: Par,
     params: &'a NewtonParams,
+    /// For a stiff coating: the inner CG is preconditioned by `T M T`
+    /// (`M` the square root of the grid Laplacian, `T = diag(sqrt(c_pp / (c_pp
+    /// + 1/d_p)))`) instead of the diagonal.
+    spectral: Option<SqrtLaplacian>,
+    /// A warm start may take the coating lift (`L` above `spectral_above`).
+    either_lift: bool,
 }
 
 /// The Hammerstein variable, its pressure, `C q` and `F(v)`.
@@ -120,8 +138,38 @@ impl Coated<'_> {
 impl Iteration for Coated<'_> {
     type State = CoatedState;
 
+    /// Cold, or warm for a soft coating: [`Problem::v_from_pressure`]. Warm
+    /// for a firmer one (`either_lift`): of the elastic lift `g - C q0` and
+    /// the coating lift ([`Problem::coating_lift`]), the one with the smaller
+    /// `||F||_2` (one more matvec). The coating lift wins from a bare start,
+    /// and from a coarser grid's pressure where the elastic misfit is large
+    /// against `A q^beta` (clamped, `beta = 0.99`, `A = 3e-4`: with the
+    /// elastic lift Newton stagnated from `h = 1/16` on). For soft coatings
+    /// the elastic lift is kept: the merit picked the coating lift at
+    /// `A = 3e-2` and cost a Newton step on two grids.
     fn init(&self, q0: Option<&[f64]>) -> CoatedState {
-        self.scored(self.state(self.prob.v_from_pressure(q0, self.par)))
+        let prob = self.prob;
+        let q0 = match q0 {
+            Some(q0) if self.either_lift => q0,
+            q0 => return self.scored(self.state(prob.v_from_pressure(q0, self.par))),
+        };
+        let cq0 = prob.op.mul(q0, self.par);
+        let elastic = self.state((0..q0.len()).map(|p| prob.g[p] - cq0[p]).collect());
+        let coating = self.state(prob.coating_lift(q0, &cq0));
+        // A lift whose q(v) overflows has a NaN merit: it loses.
+        let merit = |s: &CoatedState| {
+            let m = norm2(&s.f);
+            if m.is_nan() {
+                f64::INFINITY
+            } else {
+                m
+            }
+        };
+        if merit(&coating) < merit(&elastic) {
+            self.scored(coating)
+        } else {
+            self.scored(elastic)
+        }
     }
 
     fn residual(&self, s: &CoatedState) -> f64 {
@@ -165,7 +213,29 @@ impl Iteration for Coated<'_> {
         let rhs: Vec<f64> = s.f.iter().map(|f| -f).collect();
         let mut ds = vec![0.0; n];
         let rtol = (1e-2 * s.r).clamp(1e-14, 1e-3);
-        if pcg(&apply, &precond, &mask, &rhs, &mut ds, rtol, 20 * n.max(50)).is_none() {
+        let its = match &self.spectral {
+            None => pcg(&apply, &precond, &mask, &rhs, &mut ds, rtol, 20 * n.max(50)),
+            Some(m) => {
+                let t: Vec<f64> = (0..n)
+                    .map(|p| {
+                        if mask[p] {
+                            (prob.op.diag(p) / precond[p]).sqrt()
+                        } else {
+                            0.0
+                        }
+                    })
+                    .collect();
+                let tmt = |r: &[f64], z: &mut [f64]| {
+                    let tr: Vec<f64> = (0..n).map(|p| t[p] * r[p]).collect();
+                    m.apply(&tr, z, self.par);
+                    for p in 0..n {
+                        z[p] *= t[p];
+                    }
+                };
+                pcg_with(&apply, &tmt, &mask, &rhs, &mut ds, rtol, 20 * n.max(50))
+            }
+        };
+        if its.is_none() {
             return false;
         }
         let cs = prob.op.mul(&ds, self.par);

@@ -8,7 +8,7 @@ use serde::{Deserialize, Serialize};
 /// use wedgecontact_solver::method::Params;
 /// let p = Params::default();
 /// assert_eq!((p.picard.patience, p.newton.patience, p.active_set_patience), (50, 50, 300));
-/// assert_eq!(p.picard_first_below, 0.5);
+/// assert_eq!((p.picard_first_below, p.stiff_above, p.spectral_above), (0.5, 1e6, 1e4));
 /// assert!(p.active_set_precond);
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -29,6 +29,15 @@ pub struct Params {
     /// `auto` runs Picard first when the contraction estimate `L` is below
     /// this (default 0.5), else Newton first ([`crate::method::auto`]).
     pub picard_first_below: f64,
+    /// The coating is stiff when the contraction estimate `L` is above this
+    /// (default 1e6): coated Newton then starts from the bare solution
+    /// ([`crate::method::Scheme::BareStart`], [`crate::method::auto`]).
+    pub stiff_above: f64,
+    /// Above this `L` (default 1e4) coated Newton preconditions its inner CG
+    /// by the square root of the grid Laplacian instead of the diagonal, and
+    /// a warm start takes the better of the elastic and coating lifts instead
+    /// of the elastic one ([`crate::method::newton`]).
+    pub spectral_above: f64,
 }
 
 /// Picard's thresholds.
@@ -81,6 +90,8 @@ impl Default for Params {
             active_set_patience: 300,
             active_set_precond: true,
             picard_first_below: 0.5,
+            stiff_above: 1e6,
+            spectral_above: 1e4,
         }
     }
 }
