@@ -18,25 +18,46 @@
 //! `e^{pi nu/2} K_{i nu}(x) = Re[ e^{-i Phi} Int_R e^{-tau^2} w'(tau) dtau ]`,
 //! `w'(tau) = 2 i tau / H'(w)`, `H'(w) = X sh w - 2 nu sh^2(w/2)`.
 //!
-//! `w(tau)` is found by Newton's method continued from `tau = 0`
-//! (`w ~ e^{i pi/4} sqrt(2/X) tau`). Every factor is formed without
-//! cancellation (`sh w - w` by its series for |w| < 1), so the integral is
-//! accurate to ~1e-16 relative; the only large quantity, `Phi` (up to ~1.5e4),
-//! is formed in double-double. `w(tau)` is analytic in `|Im tau| < sqrt(Phi)`
-//! (the other saddle maps to `tau^2 = -2 i Phi`), and the Gaussian weight
-//! limits the step to ~0.5: `h = min(0.5, 0.16 sqrt(Phi))`, `|tau| <= 6.3`.
+//! `w(tau)` is analytic in `|Im tau| < sqrt(Phi)` (the other saddle maps to
+//! `tau^2 = -2 i Phi`), and the Gaussian weight limits the step to ~0.5:
+//! trapezoid with `h = min(0.5, 0.16 sqrt(Phi))` on `|tau| <= 2 na h`,
+//! `na = ceil(6.3 / (2h))` (28-36 nodes in the region).
 //!
-//! Error: a few 1e-16 relative to the envelope `sqrt(2 pi / X)`; measured
-//! <= 7e-15 (including the `Phi` reduction at `nu ~ 200`). Cost: ~26-80
-//! nodes, ~2 Newton steps each. The loop is latency-bound (each node starts
-//! from the previous one), so the two halves `tau > 0`, `tau < 0` advance in
-//! lock step as two independent chains: 1.4x faster, same bits.
+//! The nodes in two passes:
+//! 1. [`seed_path`]: a continuation from `tau = 0`
+//!    (`w ~ e^{i pi/4} sqrt(2/X) tau`) to every second node only (the
+//!    anchors, step `2h`): third-order Taylor predictor, one evaluation of `H`
+//!    (libm `exp`, `sin_cos`), one Chebyshev step (cubic), to ~1e-12; the
+//!    nodes between two anchors by quintic Hermite interpolation of
+//!    `w, w', w''` (~1e-6). The directions `tau > 0`, `tau < 0` are two
+//!    latency-bound chains advanced in lock step.
+//! 2. [`refine`]: every node on its own, vectorised across nodes with the
+//!    branch-free `exp` and `sin_cos` of `vmath.rs`: a full-accuracy
+//!    evaluation of `H` and its first three derivatives (`sh w - w` by its
+//!    series for `|w|_1 < 1`), one Chebyshev step, accepted when
+//!    `|delta| <= STEP_TOL |w| = 2e-6 |w|` (the error left is then ~1e-17);
+//!    `H'` at the moved node by Taylor. One node not accepted sends all
+//!    through the pass again (up to 3 times), then through Newton with libm:
+//!    never met on 92 615 points of the region (all accepted on the first
+//!    pass), kept so that no unconverged node is ever summed.
+//!
+//! Every factor is formed without cancellation, so the integral is accurate
+//! to ~1e-16 relative to the envelope `sqrt(2 pi / X)`; the only large
+//! quantity, `Phi` (up to ~1.5e4), is formed in double-double.
+//!
+//! Error (against Arb, relative to the envelope; `tests/bessel_saddle.rs`):
+//! <= 3.8e-16 on the 107 saddle rows of the committed table, 4.5e-16 on the
+//! 11 815 of the dense one (the former rule, Newton continued node by node
+//! to `1e-8 |w|`: 2.9e-16 and 5.4e-16). Cost: ~14-18 libm evaluations in the
+//! chains and 4-5 vector blocks of 8 nodes, against ~2 libm evaluations at
+//! each node along the chains before (see the README for the timings).
 //! Sources: DLMF 10.32.9, 10.45, 2.4(iv); Gil, Segura & Temme, J. Comput.
 //! Phys. 175 (2002) 398 and ACM TOMS 30 (2004) 145 (non-oscillating integral
 //! representations for `x < nu`); the `H(w) = i tau^2` parametrisation and its
 //! implementation are our own.
 
 use super::dd::Dd;
+use super::vmath;
 
 #[derive(Clone, Copy, Debug)]
 struct C {
@@ -145,93 +166,398 @@ pub(crate) fn phase(nu: f64, x: f64) -> (Dd, f64) {
     (mu.mul_f64(nu) - big_x, big_x.hi)
 }
 
-/// Integrate `e^{-tau^2} w'(tau)` over `tau = k h dir`, `k = 1..=n`, for
-/// both directions `dir = +1, -1` at once.
+/// Largest number of nodes per direction kept on the stack (`2 na <= 48` for
+/// `Phi >= 0.7`; the region has `Phi >= 5`); more go to the heap.
+const NODES_STACK: usize = 48;
+
+/// `[H, H', H'', H''']` at `w` to ~1e-12 relative, for the continuation:
+/// libm `exp` and `sin_cos` only, and `sh w - w` without its series (the
+/// cancellation costs at most ~1e-11 at the smallest `|w|` of a first node;
+/// [`refine`] evaluates to full accuracy).
+#[inline(always)]
+fn h_derivs_quick(w: C, big_x: f64, nu: f64) -> [C; 4] {
+    let e = (0.5 * w.re).exp();
+    let ei = 1.0 / e;
+    let (sa, ca) = (0.5 * (e - ei), 0.5 * (e + ei));
+    let (sb, cb) = (0.5 * w.im).sin_cos();
+    let sh2 = C::new(sa * cb, ca * sb); // sh(w/2)
+    let ch2 = C::new(ca * cb, sa * sb); // ch(w/2)
+    let sh = sh2.mul(ch2).scale(2.0);
+    let chm1 = sh2.mul(sh2).scale(2.0);
+    let ch = chm1.add(C::new(1.0, 0.0));
+    [
+        chm1.scale(big_x).sub(sh.sub(w).scale(nu)),
+        sh.scale(big_x).sub(chm1.scale(nu)),
+        ch.scale(big_x).sub(sh.scale(nu)),
+        sh.scale(big_x).sub(ch.scale(nu)),
+    ]
+}
+
+/// Continue `w(tau)` from the saddle along both directions `dir = +1, -1` to
+/// the anchors `tau = 2 a h dir`, `a = 1..=na`, to ~1e-12 relative, and
+/// seed all nodes `tau = k h dir`, `k = 1..=2 na`: even `k` from the
+/// anchors, odd `k` by quintic Hermite interpolation of `w, w', w''` from the
+/// two anchors around them (error ~1e-7). Node `k` of `dir = +1` goes to
+/// `out[k - 1]`, of `dir = -1` to `out[2 na + k - 1]`, to be finished by
+/// [`refine`].
 ///
-/// Each node: third-order Taylor predictor from the previous node (the
-/// derivatives of `w` follow from `H'(w) w' = 2 i tau`), then Newton steps
-/// until the correction is `<= 1e-8 |w|` (the remaining error is then
-/// ~1e-16); `H'` at the corrected point is updated to second order with `H''`.
-/// The two directions are independent continuations advanced in lock step
-/// (Newton runs until both have converged): two dependency chains the CPU
-/// overlaps, which nearly halves the time of this latency-bound loop.
+/// Each anchor: third-order Taylor predictor from the previous one (the
+/// derivatives of `w` follow from `H'(w) w' = 2 i tau`), one evaluation of
+/// `H` and its derivatives, then Chebyshev's cubically convergent step
+/// `delta = q + H'' q^2 / (2 H')`, `q = (H - i tau^2) / H'`, repeated only
+/// while it exceeds `1e-3 |w|`. The derivatives at `w - delta` follow by
+/// Taylor (the fourth derivative of `H` is `H''`). The two directions are
+/// independent chains advanced in lock step: each is latency-bound, and the
+/// CPU overlaps them.
 #[inline]
-fn halves(h: f64, n: usize, big_x: f64, nu: f64, w1: C) -> [C; 2] {
+fn seed_path(h: f64, na: usize, big_x: f64, nu: f64, w1: C, out: &mut [C]) {
     let i2 = C::new(0.0, 2.0);
     let zero = C::new(0.0, 0.0);
-    // State at tau = 0: w = 0, w' = w1, H' = 0, H'' = X, H''' = -nu.
-    let mut w = [zero; 2];
-    let mut dw = [w1; 2];
-    let mut hd = [[zero, zero, C::new(big_x, 0.0), C::new(-nu, 0.0)]; 2];
-    let mut acc = [zero; 2];
-    let dirs = [1.0, -1.0];
-    for k in 1..=n {
-        let mut wn = [zero; 2];
-        let mut target = [zero; 2];
-        let mut tau = [0.0; 2];
-        for l in 0..2 {
-            let step = dirs[l] * h;
-            tau[l] = dirs[l] * k as f64 * h;
-            let hdl = &hd[l];
-            let d = dw[l];
-            // w'' and w''' at the previous node.
-            let (w2, w3) = if k == 1 {
-                // At the saddle (H' = 0): w'' = -H''' w'^2 / (3 H'').
-                (hdl[3].mul(d).mul(d).div(hdl[2].scale(-3.0)), zero)
-            } else {
-                let w2 = i2.sub(hdl[2].mul(d).mul(d)).div(hdl[1]);
-                let w3 = hdl[3]
-                    .mul(d)
-                    .mul(d)
-                    .mul(d)
-                    .add(hdl[2].mul(d).mul(w2).scale(3.0))
-                    .div(hdl[1])
-                    .scale(-1.0);
-                (w2, w3)
-            };
-            wn[l] = w[l]
+    let one = C::new(1.0, 0.0);
+    let step0 = 2.0 * h;
+    // w'' and w''' at the saddle (H' = 0), from the series of H(w) = i tau^2:
+    // w = c1 tau + c2 tau^2 + c3 tau^3, c1^2 = 2i/X, c2 = i nu / (3 X^2),
+    // c3 = -i c1 (1 / (12 X) - 5 nu^2 / (36 X^3)).
+    let w2_0 = C::new(0.0, 2.0 * nu / (3.0 * big_x * big_x));
+    let w3_0 = C::new(
+        0.0,
+        -6.0 * (1.0 / (12.0 * big_x) - 5.0 * nu * nu / (36.0 * big_x.powi(3))),
+    )
+    .mul(w1);
+    // Per direction: w, w', w'', w''' at the last anchor.
+    let mut st = [[zero, w1, w2_0, w3_0]; 2];
+    for a in 1..=na {
+        for (l, dir) in [1.0, -1.0].into_iter().enumerate() {
+            let step = dir * step0;
+            let tau = dir * (2 * a) as f64 * h;
+            let [w0, d, w2, w3] = st[l];
+            let mut wn = w0
                 .add(d.scale(step))
                 .add(w2.scale(0.5 * step * step))
                 .add(w3.scale(step * step * step / 6.0));
-            target[l] = C::new(0.0, tau[l] * tau[l]);
-        }
-        let mut done = [false; 2];
-        for _ in 0..12 {
-            for l in 0..2 {
-                if done[l] {
-                    continue;
+            let target = C::new(0.0, tau * tau);
+            let mut iter = 0;
+            let v = loop {
+                let mut v = h_derivs_quick(wn, big_x, nu);
+                let r = one.div(v[1]);
+                let q = v[0].sub(target).mul(r);
+                let delta = q.add(v[2].mul(q).mul(q).mul(r).scale(0.5));
+                wn = wn.sub(delta);
+                iter += 1;
+                if delta.abs1() <= 1e-3 * wn.abs1() || iter == 12 {
+                    // The derivatives at the moved point, to second order.
+                    let d2 = delta.mul(delta).scale(0.5);
+                    let (h2, h3) = (v[2], v[3]);
+                    v[1] = v[1].sub(h2.mul(delta)).add(h3.mul(d2));
+                    v[2] = h2.sub(h3.mul(delta)).add(h2.mul(d2));
+                    v[3] = h3.sub(h2.mul(delta)).add(h3.mul(d2));
+                    break v;
                 }
-                let hv = h_derivs(wn[l], big_x, nu);
-                let delta = hv[0].sub(target[l]).div(hv[1]);
-                wn[l] = wn[l].sub(delta);
-                hd[l] = hv;
-                hd[l][1] = hv[1].sub(hv[2].mul(delta));
-                done[l] = delta.abs1() <= 1e-8 * wn[l].abs1();
-            }
-            if done[0] && done[1] {
+            };
+            // w' = 2 i tau / H', and from its derivatives
+            // w'' = (2 i - H'' w'^2) / H', w''' = -(H''' w'^3 + 3 H'' w' w'') / H'.
+            let r = one.div(v[1]);
+            let dn = C::new(0.0, 2.0 * tau).mul(r);
+            let w2n = i2.sub(v[2].mul(dn).mul(dn)).mul(r);
+            let w3n = v[3]
+                .mul(dn)
+                .mul(dn)
+                .mul(dn)
+                .add(v[2].mul(dn).mul(w2n).scale(3.0))
+                .mul(r)
+                .scale(-1.0);
+            // The node between this anchor and the previous one.
+            let s = dir * h;
+            let mid = w0
+                .add(wn)
+                .scale(0.5)
+                .sub(dn.sub(d).scale(5.0 / 16.0 * s))
+                .add(w2n.add(w2).scale(h * h / 16.0));
+            let base = l * 2 * na;
+            out[base + 2 * a - 2] = mid;
+            out[base + 2 * a - 1] = wn;
+            st[l] = [wn, dn, w2n, w3n];
+        }
+    }
+}
+
+/// Lanes of [`refine`]'s loop: fixed, so the order of the sum (and its bits)
+/// does not depend on the machine's vector width.
+const LANES: usize = 8;
+
+/// Chebyshev steps accepted by [`refine`]: `|delta| <= STEP_TOL |w|` leaves
+/// ~`STEP_TOL^3` relative (about 1e-17).
+const STEP_TOL: f64 = 2e-6;
+
+/// `sinh a` for `|a| < 0.5` by its Taylor series (to `a^15`: truncation
+/// `< 2e-20` relative), where `(e^a - e^-a)/2` would cancel.
+#[inline(always)]
+fn sinh_small(a: f64) -> f64 {
+    let t = a * a;
+    let mut p = 1.0 / 1_307_674_368_000.0;
+    for c in [
+        1.0 / 6_227_020_800.0,
+        1.0 / 39_916_800.0,
+        1.0 / 362_880.0,
+        1.0 / 5040.0,
+        1.0 / 120.0,
+        1.0 / 6.0,
+    ] {
+        p = p * t + c;
+    }
+    a + a * (t * p)
+}
+
+/// `sh w - w` for `|w|_1 < 1` by its series in `w^2` (to `w^21`).
+#[inline(always)]
+fn shm_series(wr: f64, wi: f64) -> (f64, f64) {
+    let (tr, ti) = (wr * wr - wi * wi, 2.0 * wr * wi);
+    let (mut pr, mut pi) = (1.0 / 51_090_942_171_709_440_000.0, 0.0);
+    for c in [
+        1.0 / 121_645_100_408_832_000.0,
+        1.0 / 355_687_428_096_000.0,
+        1.0 / 1_307_674_368_000.0,
+        1.0 / 6_227_020_800.0,
+        1.0 / 39_916_800.0,
+        1.0 / 362_880.0,
+        1.0 / 5040.0,
+        1.0 / 120.0,
+        1.0 / 6.0,
+    ] {
+        let r = pr * tr - pi * ti + c;
+        pi = pr * ti + pi * tr;
+        pr = r;
+    }
+    // p t w
+    let (qr, qi) = (pr * tr - pi * ti, pr * ti + pi * tr);
+    (qr * wr - qi * wi, qr * wi + qi * wr)
+}
+
+/// The loop of [`refine`] (compiled at each vector width by it).
+#[inline(always)]
+fn refine_body(
+    wr: &mut [f64],
+    wi: &mut [f64],
+    tau: &[f64],
+    big_x: f64,
+    nu: f64,
+) -> (f64, f64, f64) {
+    let mut acc_re = [0.0; LANES];
+    let mut acc_im = [0.0; LANES];
+    let mut worst = [0.0f64; LANES];
+    for ((cr, ci), ct) in wr
+        .chunks_exact_mut(LANES)
+        .zip(wi.chunks_exact_mut(LANES))
+        .zip(tau.chunks_exact(LANES))
+    {
+        let cr: &mut [f64; LANES] = cr.try_into().unwrap();
+        let ci: &mut [f64; LANES] = ci.try_into().unwrap();
+        let ct: &[f64; LANES] = ct.try_into().unwrap();
+        let mut vr = [0.0; LANES];
+        let mut vi = [0.0; LANES];
+        let mut ratio = [0.0; LANES];
+        for j in 0..LANES {
+            let (w_re, w_im, t) = (cr[j], ci[j], ct[j]);
+            let (a, b) = (0.5 * w_re, 0.5 * w_im);
+            let e = vmath::exp(a);
+            let ei = 1.0 / e;
+            let sa = if a.abs() < 0.5 {
+                sinh_small(a)
+            } else {
+                0.5 * (e - ei)
+            };
+            let ca = 0.5 * (e + ei);
+            let (sb, cb) = vmath::sin_cos(b);
+            let (s_re, s_im) = (sa * cb, ca * sb); // sh(w/2)
+            let (c_re, c_im) = (ca * cb, sa * sb); // ch(w/2)
+            let sh_re = 2.0 * (s_re * c_re - s_im * c_im);
+            let sh_im = 2.0 * (s_re * c_im + s_im * c_re);
+            let q_re = 2.0 * (s_re * s_re - s_im * s_im); // ch w - 1
+            let q_im = 4.0 * s_re * s_im;
+            let (ms_re, ms_im) = shm_series(w_re, w_im);
+            let small = w_re.abs() + w_im.abs() < 1.0;
+            let m_re = if small { ms_re } else { sh_re - w_re };
+            let m_im = if small { ms_im } else { sh_im - w_im };
+            // H - i tau^2 and H', H'', H'''
+            let f_re = big_x * q_re - nu * m_re;
+            let f_im = big_x * q_im - nu * m_im - t * t;
+            let d1_re = big_x * sh_re - nu * q_re;
+            let d1_im = big_x * sh_im - nu * q_im;
+            let d2_re = big_x * (1.0 + q_re) - nu * sh_re;
+            let d2_im = big_x * q_im - nu * sh_im;
+            let d3_re = big_x * sh_re - nu * (1.0 + q_re);
+            let d3_im = big_x * sh_im - nu * q_im;
+            // r = 1/H', u = f r, delta = u + H'' u^2 r / 2
+            let inv = 1.0 / (d1_re * d1_re + d1_im * d1_im);
+            let (r_re, r_im) = (d1_re * inv, -d1_im * inv);
+            let u_re = f_re * r_re - f_im * r_im;
+            let u_im = f_re * r_im + f_im * r_re;
+            let (u2_re, u2_im) = (u_re * u_re - u_im * u_im, 2.0 * u_re * u_im);
+            let (g_re, g_im) = (d2_re * r_re - d2_im * r_im, d2_re * r_im + d2_im * r_re);
+            let dl_re = u_re + 0.5 * (g_re * u2_re - g_im * u2_im);
+            let dl_im = u_im + 0.5 * (g_re * u2_im + g_im * u2_re);
+            // H' at w - delta: H' - H'' delta + H''' delta^2 / 2.
+            let (e2_re, e2_im) = (0.5 * (dl_re * dl_re - dl_im * dl_im), dl_re * dl_im);
+            let p_re = d1_re - (d2_re * dl_re - d2_im * dl_im) + (d3_re * e2_re - d3_im * e2_im);
+            let p_im = d1_im - (d2_re * dl_im + d2_im * dl_re) + (d3_re * e2_im + d3_im * e2_re);
+            // e^{-tau^2} 2 i tau / H'
+            let k = 2.0 * t * vmath::exp(-t * t) / (p_re * p_re + p_im * p_im);
+            vr[j] = k * p_im;
+            vi[j] = k * p_re;
+            let r = (dl_re.abs() + dl_im.abs()) / (w_re.abs() + w_im.abs());
+            ratio[j] = if t != 0.0 { r } else { 0.0 };
+            cr[j] = w_re - dl_re;
+            ci[j] = w_im - dl_im;
+        }
+        for j in 0..LANES {
+            acc_re[j] += vr[j];
+            acc_im[j] += vi[j];
+            worst[j] = worst[j].max(ratio[j]);
+        }
+    }
+    let worst = worst.iter().fold(0.0f64, |m, &r| m.max(r));
+    (acc_re.iter().sum(), acc_im.iter().sum(), worst)
+}
+
+vmath::simd_fn! {
+    /// One Chebyshev step from a full-accuracy evaluation at every node
+    /// (`wr`, `wi`, `tau`, padded to a multiple of [`LANES`] with `tau = 0`,
+    /// which adds nothing); the moved nodes are written back. Returns
+    /// `sum e^{-tau^2} w'(tau)`, `w' = 2 i tau / H'` at the moved nodes, and the
+    /// largest `|delta| / |w|` (to check against [`STEP_TOL`]).
+    fn refine(wr: &mut [f64], wi: &mut [f64], tau: &[f64], big_x: f64, nu: f64) -> (f64, f64, f64) {
+        refine_body(wr, wi, tau, big_x, nu)
+    }
+}
+
+/// The node sum with libm and Newton run to `1e-8 |w|` at each node: the
+/// fallback where [`refine`] does not settle in a few passes (not met in
+/// the region; kept so that no node is ever accepted unconverged).
+fn refine_newton(wr: &[f64], wi: &[f64], tau: &[f64], big_x: f64, nu: f64) -> C {
+    let mut acc = C::new(0.0, 0.0);
+    for ((&a, &b), &t) in wr.iter().zip(wi).zip(tau) {
+        if t == 0.0 {
+            continue;
+        }
+        let mut w = C::new(a, b);
+        let target = C::new(0.0, t * t);
+        let mut hp = C::new(0.0, 0.0);
+        for _ in 0..50 {
+            let hv = h_derivs(w, big_x, nu);
+            let delta = hv[0].sub(target).div(hv[1]);
+            w = w.sub(delta);
+            hp = hv[1].sub(hv[2].mul(delta));
+            if delta.abs1() <= 1e-8 * w.abs1() {
                 break;
             }
         }
-        for l in 0..2 {
-            w[l] = wn[l];
-            // w' = 2 i tau / H'(w)
-            dw[l] = C::new(0.0, 2.0 * tau[l]).div(hd[l][1]);
-            acc[l] = acc[l].add(dw[l].scale((-tau[l] * tau[l]).exp()));
-        }
+        acc = acc.add(C::new(0.0, 2.0 * t).div(hp).scale((-t * t).exp()));
     }
     acc
+}
+
+/// `Int_R e^{-tau^2} w'(tau) dtau` by the trapezoid rule of step `h` on
+/// `|tau| <= 2 na h`, with `cont` and `flat` scratch for `4 na` and
+/// `3 m` values (`m` >= `4 na`, a multiple of [`LANES`]).
+fn path_integral(
+    h: f64,
+    na: usize,
+    big_x: f64,
+    nu: f64,
+    w1: C,
+    cont: &mut [C],
+    flat: &mut [f64],
+) -> C {
+    let n = 2 * na;
+    seed_path(h, na, big_x, nu, w1, &mut cont[..2 * n]);
+    let m = flat.len() / 3;
+    let (wr, rest) = flat.split_at_mut(m);
+    let (wi, tau) = rest.split_at_mut(m);
+    for (k, w) in cont[..2 * n].iter().enumerate() {
+        wr[k] = w.re;
+        wi[k] = w.im;
+        let j = (k % n + 1) as f64 * h;
+        tau[k] = if k < n { j } else { -j };
+    }
+    for k in 2 * n..m {
+        (wr[k], wi[k], tau[k]) = (1.0, 0.0, 0.0);
+    }
+    for _ in 0..3 {
+        let (sr, si, worst) = refine(wr, wi, tau, big_x, nu);
+        if worst <= STEP_TOL {
+            return w1.add(C::new(sr, si)).scale(h);
+        }
+    }
+    w1.add(refine_newton(wr, wi, tau, big_x, nu)).scale(h)
 }
 
 /// `e^{pi nu/2} K_{i nu}(x)` by the saddle-point integral (see module docs).
 pub(crate) fn ks_saddle(nu: f64, x: f64) -> f64 {
     let (phi, big_x) = phase(nu, x);
     let h = (0.16 * phi.hi.sqrt()).min(0.5);
-    let n = (6.3 / h).ceil() as usize;
+    // Anchors every second node, the last at |tau| >= 6.3.
+    let na = (6.3 / (2.0 * h)).ceil() as usize;
     let s = (2.0 / big_x).sqrt() * std::f64::consts::FRAC_1_SQRT_2;
     let w1 = C::new(s, s); // e^{i pi/4} sqrt(2/X)
-    let [up, down] = halves(h, n, big_x, nu, w1);
-    let j = w1.add(up).add(down).scale(h);
+    let m = (4 * na).div_ceil(LANES) * LANES;
+    let j = if 2 * na <= NODES_STACK {
+        let mut cont = [C::new(0.0, 0.0); 2 * NODES_STACK];
+        let mut flat = [0.0; 3 * 2 * NODES_STACK];
+        path_integral(h, na, big_x, nu, w1, &mut cont, &mut flat[..3 * m])
+    } else {
+        let mut cont = vec![C::new(0.0, 0.0); 4 * na];
+        let mut flat = vec![0.0; 3 * m];
+        path_integral(h, na, big_x, nu, w1, &mut cont, &mut flat)
+    };
     let (c, sn) = phi.cos_sin();
     // Re(e^{-i Phi} J)
     c * j.re + sn * j.im
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The run-time-dispatched pass (AVX-512 or AVX2 where the CPU has them)
+    /// gives the same bits as the baseline build, and its sum agrees with
+    /// the libm Newton fallback.
+    #[test]
+    fn refine_is_width_independent_and_matches_newton() {
+        for &(nu, x) in &[(60.0, 35.0), (57.0, 43.0), (300.0, 200.0), (1400.0, 300.0)] {
+            let (phi, big_x) = phase(nu, x);
+            let h = (0.16 * phi.hi.sqrt()).min(0.5);
+            let na = (6.3 / (2.0 * h)).ceil() as usize;
+            let n = 2 * na;
+            let s = (2.0 / big_x).sqrt() * std::f64::consts::FRAC_1_SQRT_2;
+            let mut cont = vec![C::new(0.0, 0.0); 2 * n];
+            seed_path(h, na, big_x, nu, C::new(s, s), &mut cont);
+            let m = (2 * n).div_ceil(LANES) * LANES;
+            let mut wr = vec![1.0; m];
+            let mut wi = vec![0.0; m];
+            let mut tau = vec![0.0; m];
+            for (k, w) in cont.iter().enumerate() {
+                (wr[k], wi[k]) = (w.re, w.im);
+                let j = (k % n + 1) as f64 * h;
+                tau[k] = if k < n { j } else { -j };
+            }
+            let (mut wr2, mut wi2) = (wr.clone(), wi.clone());
+            let got = refine(&mut wr, &mut wi, &tau, big_x, nu);
+            let base = refine_body(&mut wr2, &mut wi2, &tau, big_x, nu);
+            assert_eq!(got.0.to_bits(), base.0.to_bits());
+            assert_eq!(got.1.to_bits(), base.1.to_bits());
+            assert_eq!(wr, wr2);
+            assert_eq!(wi, wi2);
+            assert!(got.2 <= STEP_TOL, "{}", got.2);
+            let newton = refine_newton(&wr, &wi, &tau, big_x, nu);
+            let scale = (2.0 / big_x).sqrt();
+            assert!(
+                (got.0 - newton.re).abs() <= 1e-15 * scale,
+                "{got:?} {newton:?}"
+            );
+            assert!(
+                (got.1 - newton.im).abs() <= 1e-15 * scale,
+                "{got:?} {newton:?}"
+            );
+        }
+    }
 }

@@ -3,7 +3,8 @@
 //! branches: selections are bit masks).
 //!
 //! Region: the node loop of `line.rs` (arguments `-p (ch s - 1) <= 0`, `s`,
-//! and the phase `a s - q (sh s - s)`); not used elsewhere.
+//! and the phase `a s - q (sh s - s)`) and the node pass of `saddle.rs`
+//! (`exp` of `Re w / 2` and `-tau^2`, `sin_cos` of `Im w / 2`, all small).
 //!
 //! `exp(x)`: `x` clamped to `[-708, 709]` (below, the true value `< 3.3e-308`
 //! is replaced by `~3e-308`: far below what a sum of O(1) nodes can see),
@@ -162,6 +163,33 @@ pub(crate) fn cos(y: f64) -> f64 {
     f64::from_bits(v ^ sign)
 }
 
+/// `(sin y, cos y)` for `|y| <= COS_MAX`, vectorisable: the reduction and
+/// polynomials of [`cos`], the quadrant `n mod 4` selecting
+/// `(s, c), (c, -s), (-s, -c), (-c, s)` from `s = sin r`, `c = cos r`.
+#[inline(always)]
+pub(crate) fn sin_cos(y: f64) -> (f64, f64) {
+    let t = y * TWO_OVER_PI + MAGIC;
+    let nf = t - MAGIC;
+    let n = t.to_bits().wrapping_sub(MAGIC.to_bits());
+    let r = ((y - nf * PIO2_1) - nf * PIO2_2) - nf * PIO2_2T;
+    let z = r * r;
+    let mut pc = COS_C[0];
+    let mut ps = SIN_C[0];
+    for i in 1..COS_C.len() {
+        pc = pc * z + COS_C[i];
+        ps = ps * z + SIN_C[i];
+    }
+    let c = 1.0 + z * pc;
+    let s = r + r * (z * ps);
+    let odd = (n & 1).wrapping_neg(); // all ones when n is odd
+    let sv = (c.to_bits() & odd) | (s.to_bits() & !odd);
+    let cv = (s.to_bits() & odd) | (c.to_bits() & !odd);
+    // sin is negated in quadrants 2, 3; cos in quadrants 1, 2.
+    let sin_sign = (n & 2) << 62;
+    let cos_sign = ((n.wrapping_add(1)) & 2) << 62;
+    (f64::from_bits(sv ^ sin_sign), f64::from_bits(cv ^ cos_sign))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -187,6 +215,17 @@ mod tests {
         assert!(max_ulp(exp, f64::exp, -2.0, 2.0, 100_001) <= 3.0);
         assert_eq!(exp(0.0), 1.0);
         assert!(exp(-1e300) > 0.0 && exp(-1e300) < 1e-307);
+    }
+
+    #[test]
+    fn sin_cos_matches_libm_and_cos() {
+        let sin = |y: f64| sin_cos(y).0;
+        assert!(max_ulp(sin, f64::sin, -10.0, 10.0, 200_001) <= 3.0);
+        assert!(max_ulp(sin, f64::sin, -COS_MAX, COS_MAX, 400_001) <= 3.0);
+        for i in 0..=100_000 {
+            let y = -COS_MAX + 2.0 * COS_MAX * i as f64 / 100_000.0;
+            assert_eq!(sin_cos(y).1.to_bits(), cos(y).to_bits());
+        }
     }
 
     #[test]
