@@ -20,17 +20,18 @@
 //!
 //! `w(tau)` is analytic in `|Im tau| < sqrt(Phi)` (the other saddle maps to
 //! `tau^2 = -2 i Phi`), and the Gaussian weight limits the step to ~0.5:
-//! trapezoid with `h = min(0.5, 0.16 sqrt(Phi))` on `|tau| <= 2 na h`,
-//! `na = ceil(6.3 / (2h))` (28-36 nodes in the region).
+//! trapezoid with `h = min(0.5, 0.16 sqrt(Phi))` on `|tau| <= 3 na h`,
+//! `na = ceil(6.3 / (3h))` (30-36 nodes in the region).
 //!
 //! The nodes in two passes:
 //! 1. [`seed_path`]: a continuation from `tau = 0`
-//!    (`w ~ e^{i pi/4} sqrt(2/X) tau`) to every second node only (the
-//!    anchors, step `2h`): third-order Taylor predictor, one evaluation of `H`
-//!    (libm `exp`, `sin_cos`), one Chebyshev step (cubic), to ~1e-12; the
-//!    nodes between two anchors by quintic Hermite interpolation of
-//!    `w, w', w''` (~1e-6). The directions `tau > 0`, `tau < 0` are two
-//!    latency-bound chains advanced in lock step.
+//!    (`w ~ e^{i pi/4} sqrt(2/X) tau`) to every third node only (the
+//!    anchors, step `3h`): third-order Taylor predictor, one evaluation of `H`
+//!    (libm `exp`, `sin_cos`), one Chebyshev step (cubic), to ~1e-10; the
+//!    two nodes between two anchors by septic Hermite interpolation of
+//!    `w, w', w'', w'''` (<= 1.6e-7 relative on 92 615 points of the region).
+//!    The directions `tau > 0`, `tau < 0` are two latency-bound chains
+//!    advanced in lock step.
 //! 2. [`refine`]: every node on its own, vectorised across nodes with the
 //!    branch-free `exp` and `sin_cos` of `vmath.rs`: a full-accuracy
 //!    evaluation of `H` and its first three derivatives (`sh w - w` by its
@@ -38,19 +39,20 @@
 //!    `|delta| <= STEP_TOL |w| = 2e-6 |w|` (the error left is then ~1e-17);
 //!    `H'` at the moved node by Taylor. One node not accepted sends all
 //!    through the pass again (up to 3 times), then through Newton with libm:
-//!    never met on 92 615 points of the region (all accepted on the first
-//!    pass), kept so that no unconverged node is ever summed.
+//!    never met on those 92 615 points (all accepted on the first pass), kept
+//!    so that no unconverged node is ever summed.
 //!
 //! Every factor is formed without cancellation, so the integral is accurate
 //! to ~1e-16 relative to the envelope `sqrt(2 pi / X)`; the only large
 //! quantity, `Phi` (up to ~1.5e4), is formed in double-double.
 //!
 //! Error (against Arb, relative to the envelope; `tests/bessel_saddle.rs`):
-//! <= 3.8e-16 on the 107 saddle rows of the committed table, 4.5e-16 on the
+//! <= 2.7e-16 on the 107 saddle rows of the committed table, 4.9e-16 on the
 //! 11 815 of the dense one (the former rule, Newton continued node by node
-//! to `1e-8 |w|`: 2.9e-16 and 5.4e-16). Cost: ~14-18 libm evaluations in the
+//! to `1e-8 |w|`: 2.9e-16 and 5.4e-16). Cost: 10-12 libm evaluations in the
 //! chains and 4-5 vector blocks of 8 nodes, against ~2 libm evaluations at
-//! each node along the chains before (see the README for the timings).
+//! each of the 26-36 nodes along the chains before: about half the time
+//! (README, "Bessel functions").
 //! Sources: DLMF 10.32.9, 10.45, 2.4(iv); Gil, Segura & Temme, J. Comput.
 //! Phys. 175 (2002) 398 and ACM TOMS 30 (2004) 145 (non-oscillating integral
 //! representations for `x < nu`); the `H(w) = i tau^2` parametrisation and its
@@ -166,7 +168,7 @@ pub(crate) fn phase(nu: f64, x: f64) -> (Dd, f64) {
     (mu.mul_f64(nu) - big_x, big_x.hi)
 }
 
-/// Largest number of nodes per direction kept on the stack (`2 na <= 48` for
+/// Largest number of nodes per direction kept on the stack (`3 na <= 48` for
 /// `Phi >= 0.7`; the region has `Phi >= 5`); more go to the heap.
 const NODES_STACK: usize = 48;
 
@@ -194,12 +196,12 @@ fn h_derivs_quick(w: C, big_x: f64, nu: f64) -> [C; 4] {
 }
 
 /// Continue `w(tau)` from the saddle along both directions `dir = +1, -1` to
-/// the anchors `tau = 2 a h dir`, `a = 1..=na`, to ~1e-12 relative, and
-/// seed all nodes `tau = k h dir`, `k = 1..=2 na`: even `k` from the
-/// anchors, odd `k` by quintic Hermite interpolation of `w, w', w''` from the
-/// two anchors around them (error ~1e-7). Node `k` of `dir = +1` goes to
-/// `out[k - 1]`, of `dir = -1` to `out[2 na + k - 1]`, to be finished by
-/// [`refine`].
+/// the anchors `tau = 3 a h dir`, `a = 1..=na`, and seed all nodes
+/// `tau = k h dir`, `k = 1..=3 na`: every third from the anchors, the two
+/// between by septic Hermite interpolation of `w, w', w'', w'''` from the
+/// anchors around them. Nodes are written round by round (`6 (a - 1)` +
+/// the three of `dir = +1`, then of `-1`) to `wr`, `wi`, `taus`, and the
+/// rest padded with `tau = 0`, to be finished by [`refine`].
 ///
 /// Each anchor: third-order Taylor predictor from the previous one (the
 /// derivatives of `w` follow from `H'(w) w' = 2 i tau`), one evaluation of
@@ -210,11 +212,21 @@ fn h_derivs_quick(w: C, big_x: f64, nu: f64) -> [C; 4] {
 /// independent chains advanced in lock step: each is latency-bound, and the
 /// CPU overlaps them.
 #[inline]
-fn seed_path(h: f64, na: usize, big_x: f64, nu: f64, w1: C, out: &mut [C]) {
+#[allow(clippy::too_many_arguments)]
+fn seed_path(
+    h: f64,
+    na: usize,
+    big_x: f64,
+    nu: f64,
+    w1: C,
+    wr: &mut [f64],
+    wi: &mut [f64],
+    taus: &mut [f64],
+) {
     let i2 = C::new(0.0, 2.0);
     let zero = C::new(0.0, 0.0);
     let one = C::new(1.0, 0.0);
-    let step0 = 2.0 * h;
+    let step0 = 3.0 * h;
     // w'' and w''' at the saddle (H' = 0), from the series of H(w) = i tau^2:
     // w = c1 tau + c2 tau^2 + c3 tau^3, c1^2 = 2i/X, c2 = i nu / (3 X^2),
     // c3 = -i c1 (1 / (12 X) - 5 nu^2 / (36 X^3)).
@@ -229,7 +241,7 @@ fn seed_path(h: f64, na: usize, big_x: f64, nu: f64, w1: C, out: &mut [C]) {
     for a in 1..=na {
         for (l, dir) in [1.0, -1.0].into_iter().enumerate() {
             let step = dir * step0;
-            let tau = dir * (2 * a) as f64 * h;
+            let tau = dir * (3 * a) as f64 * h;
             let [w0, d, w2, w3] = st[l];
             let mut wn = w0
                 .add(d.scale(step))
@@ -266,18 +278,45 @@ fn seed_path(h: f64, na: usize, big_x: f64, nu: f64, w1: C, out: &mut [C]) {
                 .add(v[2].mul(dn).mul(w2n).scale(3.0))
                 .mul(r)
                 .scale(-1.0);
-            // The node between this anchor and the previous one.
-            let s = dir * h;
-            let mid = w0
-                .add(wn)
-                .scale(0.5)
-                .sub(dn.sub(d).scale(5.0 / 16.0 * s))
-                .add(w2n.add(w2).scale(h * h / 16.0));
-            let base = l * 2 * na;
-            out[base + 2 * a - 2] = mid;
-            out[base + 2 * a - 1] = wn;
+            // The two nodes between this anchor and the previous one: septic
+            // Hermite on the interval (half-length s = 3h/2, derivatives in
+            // tau scaled by s^j) at a third of the way from each end.
+            let s = 1.5 * h;
+            let (lo, hi) = if dir > 0.0 {
+                ([w0, d, w2, w3], [wn, dn, w2n, w3n])
+            } else {
+                ([wn, dn, w2n, w3n], [w0, d, w2, w3])
+            };
+            let herm = |a: [C; 4], b: [C; 4]| {
+                // f(-1/3) from the ends a = f(-1), b = f(1).
+                a[0].scale(1808.0 / 2187.0)
+                    .add(b[0].scale(379.0 / 2187.0))
+                    .add(a[1].scale(992.0 / 2187.0 * s))
+                    .sub(b[1].scale(292.0 / 2187.0 * s))
+                    .add(a[2].scale(224.0 / 2187.0 * s * s))
+                    .add(b[2].scale(88.0 / 2187.0 * s * s))
+                    .add(a[3].scale(64.0 / 6561.0 * s * s * s))
+                    .sub(b[3].scale(32.0 / 6561.0 * s * s * s))
+            };
+            let flip = |v: [C; 4]| [v[0], v[1].scale(-1.0), v[2], v[3].scale(-1.0)];
+            let left = herm(lo, hi);
+            let right = herm(flip(hi), flip(lo));
+            let (near, far) = if dir > 0.0 {
+                (left, right)
+            } else {
+                (right, left)
+            };
+            let base = 6 * (a - 1) + 3 * l;
+            for (i, wk) in [near, far, wn].into_iter().enumerate() {
+                (wr[base + i], wi[base + i]) = (wk.re, wk.im);
+                taus[base + i] = dir * (3 * a - 2 + i) as f64 * h;
+            }
             st[l] = [wn, dn, w2n, w3n];
         }
+    }
+    // Padding up to a multiple of LANES: nodes at tau = 0 add nothing.
+    for k in 6 * na..wr.len() {
+        (wr[k], wi[k], taus[k]) = (1.0, 0.0, 0.0);
     }
 }
 
@@ -457,31 +496,13 @@ fn refine_newton(wr: &[f64], wi: &[f64], tau: &[f64], big_x: f64, nu: f64) -> C 
 }
 
 /// `Int_R e^{-tau^2} w'(tau) dtau` by the trapezoid rule of step `h` on
-/// `|tau| <= 2 na h`, with `cont` and `flat` scratch for `4 na` and
-/// `3 m` values (`m` >= `4 na`, a multiple of [`LANES`]).
-fn path_integral(
-    h: f64,
-    na: usize,
-    big_x: f64,
-    nu: f64,
-    w1: C,
-    cont: &mut [C],
-    flat: &mut [f64],
-) -> C {
-    let n = 2 * na;
-    seed_path(h, na, big_x, nu, w1, &mut cont[..2 * n]);
+/// `|tau| <= 3 na h`, with `flat` scratch for `3 m` values (`m >= 6 na`, a
+/// multiple of [`LANES`]).
+fn path_integral(h: f64, na: usize, big_x: f64, nu: f64, w1: C, flat: &mut [f64]) -> C {
     let m = flat.len() / 3;
     let (wr, rest) = flat.split_at_mut(m);
     let (wi, tau) = rest.split_at_mut(m);
-    for (k, w) in cont[..2 * n].iter().enumerate() {
-        wr[k] = w.re;
-        wi[k] = w.im;
-        let j = (k % n + 1) as f64 * h;
-        tau[k] = if k < n { j } else { -j };
-    }
-    for k in 2 * n..m {
-        (wr[k], wi[k], tau[k]) = (1.0, 0.0, 0.0);
-    }
+    seed_path(h, na, big_x, nu, w1, wr, wi, tau);
     for _ in 0..3 {
         let (sr, si, worst) = refine(wr, wi, tau, big_x, nu);
         if worst <= STEP_TOL {
@@ -495,19 +516,17 @@ fn path_integral(
 pub(crate) fn ks_saddle(nu: f64, x: f64) -> f64 {
     let (phi, big_x) = phase(nu, x);
     let h = (0.16 * phi.hi.sqrt()).min(0.5);
-    // Anchors every second node, the last at |tau| >= 6.3.
-    let na = (6.3 / (2.0 * h)).ceil() as usize;
+    // Anchors every third node, the last at |tau| >= 6.3.
+    let na = (6.3 / (3.0 * h)).ceil() as usize;
     let s = (2.0 / big_x).sqrt() * std::f64::consts::FRAC_1_SQRT_2;
     let w1 = C::new(s, s); // e^{i pi/4} sqrt(2/X)
-    let m = (4 * na).div_ceil(LANES) * LANES;
-    let j = if 2 * na <= NODES_STACK {
-        let mut cont = [C::new(0.0, 0.0); 2 * NODES_STACK];
+    let m = (6 * na).div_ceil(LANES) * LANES;
+    let j = if 3 * na <= NODES_STACK {
         let mut flat = [0.0; 3 * 2 * NODES_STACK];
-        path_integral(h, na, big_x, nu, w1, &mut cont, &mut flat[..3 * m])
+        path_integral(h, na, big_x, nu, w1, &mut flat[..3 * m])
     } else {
-        let mut cont = vec![C::new(0.0, 0.0); 4 * na];
         let mut flat = vec![0.0; 3 * m];
-        path_integral(h, na, big_x, nu, w1, &mut cont, &mut flat)
+        path_integral(h, na, big_x, nu, w1, &mut flat)
     };
     let (c, sn) = phi.cos_sin();
     // Re(e^{-i Phi} J)
@@ -526,38 +545,24 @@ mod tests {
         for &(nu, x) in &[(60.0, 35.0), (57.0, 43.0), (300.0, 200.0), (1400.0, 300.0)] {
             let (phi, big_x) = phase(nu, x);
             let h = (0.16 * phi.hi.sqrt()).min(0.5);
-            let na = (6.3 / (2.0 * h)).ceil() as usize;
-            let n = 2 * na;
+            let na = (6.3 / (3.0 * h)).ceil() as usize;
             let s = (2.0 / big_x).sqrt() * std::f64::consts::FRAC_1_SQRT_2;
-            let mut cont = vec![C::new(0.0, 0.0); 2 * n];
-            seed_path(h, na, big_x, nu, C::new(s, s), &mut cont);
-            let m = (2 * n).div_ceil(LANES) * LANES;
-            let mut wr = vec![1.0; m];
-            let mut wi = vec![0.0; m];
-            let mut tau = vec![0.0; m];
-            for (k, w) in cont.iter().enumerate() {
-                (wr[k], wi[k]) = (w.re, w.im);
-                let j = (k % n + 1) as f64 * h;
-                tau[k] = if k < n { j } else { -j };
-            }
+            let m = (6 * na).div_ceil(LANES) * LANES;
+            let (mut wr, mut wi, mut tau) = (vec![0.0; m], vec![0.0; m], vec![0.0; m]);
+            seed_path(h, na, big_x, nu, C::new(s, s), &mut wr, &mut wi, &mut tau);
             let (mut wr2, mut wi2) = (wr.clone(), wi.clone());
             let got = refine(&mut wr, &mut wi, &tau, big_x, nu);
             let base = refine_body(&mut wr2, &mut wi2, &tau, big_x, nu);
+            assert!(got.2 <= STEP_TOL, "{}", got.2);
             assert_eq!(got.0.to_bits(), base.0.to_bits());
             assert_eq!(got.1.to_bits(), base.1.to_bits());
             assert_eq!(wr, wr2);
             assert_eq!(wi, wi2);
-            assert!(got.2 <= STEP_TOL, "{}", got.2);
             let newton = refine_newton(&wr, &wi, &tau, big_x, nu);
             let scale = (2.0 / big_x).sqrt();
-            assert!(
-                (got.0 - newton.re).abs() <= 1e-15 * scale,
-                "{got:?} {newton:?}"
-            );
-            assert!(
-                (got.1 - newton.im).abs() <= 1e-15 * scale,
-                "{got:?} {newton:?}"
-            );
+            for (a, b) in [(got.0, newton.re), (got.1, newton.im)] {
+                assert!((a - b).abs() <= 1e-15 * scale, "{got:?} {newton:?}");
+            }
         }
     }
 }
