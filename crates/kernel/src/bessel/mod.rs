@@ -14,15 +14,17 @@
 //! |---|---|---|
 //! | `nu > 2e4` or `x > 1e6` (far outside the domain; unchecked path only) | leading-order asymptotics, finite only | `asymptotic.rs` |
 //! | `x <= 1`, or `x < nu` with series terms growing `<= 20x` | power series, double-double phase | `series.rs` |
-//! | `x < nu`, `Phi = nu acosh(nu/x) - sqrt(nu^2-x^2) >= 5` | steepest descent through one saddle, `H(w) = i tau^2`, trapezoid in `tau` | `saddle.rs` |
+//! | `x < nu`, `Phi = nu acosh(nu/x) - sqrt(nu^2-x^2) >= 5` | steepest descent through one saddle, `H(w) = i tau^2`, trapezoid in `tau`; path continued to every third node, the rest by Hermite, all finished by one vectorised Chebyshev step | `saddle.rs` |
 //! | `x < nu`, `Phi < 5` (turning-point band) | trapezoid on `Im t = pi/2 - eps`, `eps = nu^{-1/3}` | `line.rs` |
 //! | `x >= nu`, `x > 1` | trapezoid on the line through the saddle, `eps = max(acos(nu/x), nu^{-1/3})` | `line.rs` |
 //!
 //! `dd.rs` holds the double-double helpers for the large phases/exponents;
-//! `vmath.rs` the branch-free `exp`/`cos` of the line rules' node loop, run
-//! at the CPU's vector width. The band/saddle threshold `Phi = 5` is set by
-//! cost (the band rule is ~5x cheaper) within accuracy: the two rules differ
-//! by <= 2.7e-15 of the envelope for `Phi` in [3, 5), 7.9e-15 in [6, 8).
+//! `vmath.rs` the branch-free `exp`/`cos`/`sin_cos` of the line rules' and
+//! the saddle rule's node loops, run at the CPU's vector width. The
+//! band/saddle threshold `Phi = 5` is set by cost (the band rule is ~2.8x
+//! cheaper: 0.66 vs 1.8 us per value near `Phi = 5`) within accuracy: the
+//! two rules differ by <= 2.7e-15 of the envelope for `Phi` in [3, 5),
+//! 7.9e-15 in [6, 8), so the band cannot move up at full accuracy.
 //!
 //! Error metric: `|Ks - Ks_ref| / max(|Ks_ref|, m, f64::MIN_POSITIVE)` with `Ks`
 //! the scaled value `e^{pi nu/2} K_{i nu}(x)` and `m` the envelope
