@@ -52,7 +52,10 @@
 //! to `1e-8 |w|`: 2.9e-16 and 5.4e-16). Cost: 10-12 libm evaluations in the
 //! chains and 4-5 vector blocks of 8 nodes, against ~2 libm evaluations at
 //! each of the 26-36 nodes along the chains before: about half the time
-//! (README, "Bessel functions").
+//! (README, "Bessel functions"). Below the region, down to `Phi = 0.3`,
+//! the rule still agrees with the turning-band rule of `line.rs` to
+//! <= 1.1e-15 of the envelope (unit test): the threshold `PHI_SADDLE` is
+//! set by cost, not by this rule's accuracy.
 //! Sources: DLMF 10.32.9, 10.45, 2.4(iv); Gil, Segura & Temme, J. Comput.
 //! Phys. 175 (2002) 398 and ACM TOMS 30 (2004) 145 (non-oscillating integral
 //! representations for `x < nu`); the `H(w) = i tau^2` parametrisation and its
@@ -562,6 +565,35 @@ mod tests {
             let scale = (2.0 / big_x).sqrt();
             for (a, b) in [(got.0, newton.re), (got.1, newton.im)] {
                 assert!((a - b).abs() <= 1e-15 * scale, "{got:?} {newton:?}");
+            }
+        }
+    }
+
+    /// Below the region (`Phi` down to 0.3, where more than `NODES_STACK`
+    /// nodes go to the heap) the rule still agrees with the independent
+    /// turning-band rule of `line.rs`: measured <= 1.1e-15 of the envelope.
+    #[test]
+    fn agrees_with_band_rule_below_the_threshold() {
+        for &nu in &[20.0, 60.0, 600.0] {
+            for &target in &[0.3, 0.7, 1.0, 2.0, 3.0, 4.0, 5.0] {
+                // x with Phi(nu, x) = target, by bisection (Phi falls as x grows).
+                let (mut lo, mut hi) = (1e-3 * nu, nu * (1.0 - 1e-12));
+                for _ in 0..200 {
+                    let mid = 0.5 * (lo + hi);
+                    if phase(nu, mid).0.hi > target {
+                        lo = mid;
+                    } else {
+                        hi = mid;
+                    }
+                }
+                let x = 0.5 * (lo + hi);
+                let eps =
+                    (super::super::line::EPS_SCALE / nu.cbrt()).min(std::f64::consts::FRAC_PI_2);
+                let band = super::super::line::ks_line(nu, x, eps);
+                let env = (2.0 * std::f64::consts::PI).sqrt()
+                    * (nu * nu - x * x + nu.powf(4.0 / 3.0)).powf(-0.25);
+                let e = (ks_saddle(nu, x) - band).abs() / env;
+                assert!(e <= 2e-15, "nu = {nu}, Phi = {target}: {e:e}");
             }
         }
     }
