@@ -52,7 +52,7 @@
 //! to `1e-8 |w|`: 2.9e-16 and 5.4e-16). Cost: 10-12 libm evaluations in the
 //! chains and 4-5 vector blocks of 8 nodes, against ~2 libm evaluations at
 //! each of the 26-36 nodes along the chains before: about half the time
-//! (README, "Bessel functions"). Below the region, down to `Phi = 0.3`,
+//! (README, "Accuracy and speed"). Below the region, down to `Phi = 0.3`,
 //! the rule still agrees with the turning-band rule of `line.rs` to
 //! <= 1.1e-15 of the envelope (unit test): the threshold `PHI_SADDLE` is
 //! set by cost, not by this rule's accuracy.
