@@ -447,6 +447,8 @@ fn refine_body(
             vr[j] = k * p_im;
             vi[j] = k * p_re;
             let r = (dl_re.abs() + dl_im.abs()) / (w_re.abs() + w_im.abs());
+            // A NaN (overflow) counts as not converged.
+            let r = if r.is_nan() { f64::INFINITY } else { r };
             ratio[j] = if t != 0.0 { r } else { 0.0 };
             cr[j] = w_re - dl_re;
             ci[j] = w_im - dl_im;
