@@ -60,6 +60,77 @@ where
     }
 }
 
+/// Estimated work (ns) below which [`fill_weighted`] runs on the calling
+/// thread: a sleeping rayon worker of this 2-vCPU VM starts some 30-45 us
+/// after it is woken (measured), so a second thread cannot pay off below
+/// about twice that.
+pub const WEIGHTED_SERIAL_NS: u64 = 80_000;
+
+/// Fill `out[i] = f(i)` like [`fill`], with `cost[i]` the estimated time
+/// (ns) of `f(i)`: serial below [`WEIGHTED_SERIAL_NS`] in total; else the
+/// slice is split recursively at its cost midpoint (`rayon::join`) down to
+/// pieces of about `1 / (8 threads)` of the total, so a batch whose
+/// expensive points are clustered (at large `nu` in a nu-major grid) is
+/// still shared evenly, and a worker that wakes late takes what is left.
+/// The schedule changes only the time: each value is the same `f(i)`.
+///
+/// ```
+/// use wedgecontact_kernel::par::{fill_weighted, Par};
+/// let cost: Vec<u32> = (0..1000).map(|i| if i < 900 { 100 } else { 5000 }).collect();
+/// let (mut a, mut b) = (vec![0.0; 1000], vec![0.0; 1000]);
+/// fill_weighted(Par::Seq, &mut a, &cost, |i| (i as f64).sqrt());
+/// fill_weighted(Par::Rayon, &mut b, &cost, |i| (i as f64).sqrt());
+/// assert_eq!(a, b);
+/// ```
+///
+/// # Panics
+/// If `cost.len() != out.len()`.
+pub fn fill_weighted<F>(par: Par, out: &mut [f64], cost: &[u32], f: F)
+where
+    F: Fn(usize) -> f64 + Sync + Send,
+{
+    assert_eq!(cost.len(), out.len(), "one cost per value");
+    let serial = |out: &mut [f64], lo: usize| {
+        for (i, o) in out.iter_mut().enumerate() {
+            *o = f(lo + i);
+        }
+    };
+    // prefix[i] = sum of cost[..i].
+    let mut prefix = Vec::with_capacity(cost.len() + 1);
+    let mut acc = 0u64;
+    prefix.push(0);
+    for &c in cost {
+        acc += u64::from(c);
+        prefix.push(acc);
+    }
+    if par == Par::Seq || acc < WEIGHTED_SERIAL_NS || rayon::current_num_threads() < 2 {
+        return serial(out, 0);
+    }
+    let leaf = acc / (8 * rayon::current_num_threads() as u64);
+    split_at_cost(out, 0, &prefix, leaf.max(1), &serial);
+}
+
+/// [`fill_weighted`]'s recursion on `out = values lo..lo + out.len()`.
+fn split_at_cost<S>(out: &mut [f64], lo: usize, prefix: &[u64], leaf: u64, serial: &S)
+where
+    S: Fn(&mut [f64], usize) + Sync,
+{
+    let hi = lo + out.len();
+    let work = prefix[hi] - prefix[lo];
+    if work <= leaf || out.len() < 2 {
+        return serial(out, lo);
+    }
+    // Split where the cost of lo..mid first reaches half, kept inside (lo, hi).
+    let half = prefix[lo] + work / 2;
+    let below = prefix[lo..=hi].partition_point(|&p| p <= half);
+    let mid = (lo + below).clamp(lo + 1, hi - 1);
+    let (a, b) = out.split_at_mut(mid - lo);
+    rayon::join(
+        || split_at_cost(a, lo, prefix, leaf, serial),
+        || split_at_cost(b, mid, prefix, leaf, serial),
+    );
+}
+
 /// `sum a_i b_i` in four interleaved partial sums: vectorisable (a single
 /// running sum is bound by the latency of one add per term), and in a fixed
 /// order, so every thread and every caller gets the same bits. Extra entries

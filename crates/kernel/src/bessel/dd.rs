@@ -6,8 +6,9 @@
 //! Never used per quadrature node.
 //!
 //! Representation: an unevaluated sum `hi + lo` with `|lo| <= ulp(hi)/2`
-//! (~106 bits). Error-free transformations: Knuth's two-sum and the fused
-//! multiply-add two-product (`f64::mul_add`). `ln` splits `x = 2^e m` with
+//! (~106 bits). Error-free transformations: Knuth's two-sum and Dekker's
+//! two-product with Veltkamp's split (not `f64::mul_add`: without the `fma`
+//! target feature that is a call into software `fma`, ~10 ns each). `ln` splits `x = 2^e m` with
 //! `m in [1/sqrt 2, sqrt 2)`, `ln 2` as a double-double, and
 //! `ln m = 2 atanh((m-1)/(m+1))` (|r| <= 0.172) with the first terms in
 //! double-double and the tail (< 2e-4 relative) in f64: error <~3e-20 absolute.
@@ -40,10 +41,27 @@ fn quick_two_sum(a: f64, b: f64) -> (f64, f64) {
     (s, b - (s - a))
 }
 
+/// Veltkamp's split `a = hi + lo` into two 26-bit halves (exact for
+/// `|a| < 2^996`).
+#[inline]
+fn split(a: f64) -> (f64, f64) {
+    const C: f64 = 134_217_729.0; // 2^27 + 1
+    let t = C * a;
+    let hi = t - (t - a);
+    (hi, a - hi)
+}
+
+/// Exact `a b = p + e` by Dekker's product (no fused multiply-add: without
+/// the `fma` target feature `f64::mul_add` is a call into software `fma`,
+/// which cost more than the rest of `ln`). Same bits as the FMA form while
+/// `|a|, |b| < 2^996` and `a b` does not underflow.
 #[inline]
 pub(crate) fn two_prod(a: f64, b: f64) -> (f64, f64) {
     let p = a * b;
-    (p, a.mul_add(b, -p))
+    let (ah, al) = split(a);
+    let (bh, bl) = split(b);
+    let e = ((ah * bh - p) + ah * bl + al * bh) + al * bl;
+    (p, e)
 }
 
 /// `2 pi` as a double-double.
@@ -65,6 +83,59 @@ pub(crate) const QUARTER_PI: Dd = Dd {
 pub(crate) const LN2: Dd = Dd {
     hi: std::f64::consts::LN_2,
     lo: 2.319_046_813_846_299_6e-17,
+};
+
+/// `1/3`, `1/6`, `1/24`, `1/120` as double-doubles (mpmath, 200 bits).
+const THIRD: Dd = Dd {
+    hi: 0.333_333_333_333_333_3,
+    lo: 1.850_371_707_708_594e-17,
+};
+const SIXTH: Dd = Dd {
+    hi: 0.166_666_666_666_666_66,
+    lo: 9.251_858_538_542_97e-18,
+};
+const INV24: Dd = Dd {
+    hi: 0.041_666_666_666_666_664,
+    lo: 2.312_964_634_635_742_7e-18,
+};
+const INV120: Dd = Dd {
+    hi: 0.008_333_333_333_333_333,
+    lo: 1.156_482_317_317_871_4e-19,
+};
+
+/// `1/k` for `k = 23, 21, ..., 5` (the f64 tail of `atanh`, Horner order;
+/// constants, so no division at run time).
+const ATANH_TAIL: [f64; 10] = {
+    let mut c = [0.0; 10];
+    let mut j = 0;
+    while j < 10 {
+        c[j] = 1.0 / (23 - 2 * j) as f64;
+        j += 1;
+    }
+    c
+};
+
+/// `1/(k (k + 1))` and `1/((k - 1) k)` for `k = 22, 20, ..., 6` (the f64
+/// tails of `sin` and `cos`, nested order).
+const SIN_TAIL: [f64; 9] = {
+    let mut c = [0.0; 9];
+    let mut j = 0;
+    while j < 9 {
+        let k = (22 - 2 * j) as f64;
+        c[j] = 1.0 / (k * (k + 1.0));
+        j += 1;
+    }
+    c
+};
+const COS_TAIL: [f64; 9] = {
+    let mut c = [0.0; 9];
+    let mut j = 0;
+    while j < 9 {
+        let k = (22 - 2 * j) as f64;
+        c[j] = 1.0 / ((k - 1.0) * k);
+        j += 1;
+    }
+    c
 };
 
 impl Dd {
@@ -95,7 +166,7 @@ impl Dd {
     #[inline]
     pub(crate) fn mul_f64(self, b: f64) -> Dd {
         let (p, e) = two_prod(self.hi, b);
-        let e = self.lo.mul_add(b, e);
+        let e = self.lo * b + e;
         let (hi, lo) = quick_two_sum(p, e);
         Dd { hi, lo }
     }
@@ -117,17 +188,6 @@ impl Dd {
         let q2 = r / b;
         let (hi, lo) = quick_two_sum(q1, q2);
         Dd { hi, lo }
-    }
-
-    #[inline]
-    pub(crate) fn div(self, b: Dd) -> Dd {
-        let q1 = self.hi / b.hi;
-        let r = self - b.mul_f64(q1);
-        let q2 = r.hi / b.hi;
-        let r = r - b.mul_f64(q2);
-        let q3 = r.hi / b.hi;
-        let (hi, lo) = quick_two_sum(q1, q2);
-        Dd { hi, lo }.add_f64(q3)
     }
 
     /// Square root (`self >= 0`).
@@ -167,19 +227,20 @@ impl Dd {
             m = m.mul_f64(0.5);
             e += 1;
         }
-        // ln m = 2 atanh(r), r = (m - 1)/(m + 1).
-        let r = m.add_f64(-1.0).div(m.add_f64(1.0));
+        // ln m = 2 atanh(r), r = (m - 1)/(m + 1), with one division: q1 from
+        // the reciprocal, then the remainder's correction (error ~1e-32 |r|).
+        let (num, den) = (m.add_f64(-1.0), m.add_f64(1.0));
+        let inv = 1.0 / den.hi;
+        let q1 = num.hi * inv;
+        let q2 = (num - den.mul_f64(q1)).hi * inv;
+        let (hi, lo) = quick_two_sum(q1, q2);
+        let r = Dd { hi, lo };
         let r2 = r * r;
         let t = r2.hi;
-        // t * tail = r^4/5 + r^6/7 + ... in f64 (<= 1.8e-4).
-        let mut tail = 0.0;
-        let mut k = 23.0;
-        while k > 4.0 {
-            tail = t * (1.0 / k + tail);
-            k -= 2.0;
-        }
+        // t * tail = r^4/5 + r^6/7 + ... + r^24/23 in f64 (<= 1.8e-4).
+        let tail = ATANH_TAIL.iter().fold(0.0, |acc, &c| t * (c + acc));
         // 1 + r^2/3 + tail
-        let inner = (r2.div_f64(3.0) + Dd::from_f64(t * tail)).add_f64(1.0);
+        let inner = (r2 * THIRD + Dd::from_f64(t * tail)).add_f64(1.0);
         let lnm = (r * inner).mul_f64(2.0);
         LN2.mul_f64(e as f64) + lnm
     }
@@ -187,7 +248,10 @@ impl Dd {
     /// Reduce mod `2 pi` into `[-pi, pi]` (for |self| up to ~1e8).
     #[inline]
     pub(crate) fn rem_2pi(self) -> Dd {
-        let k = (self.hi / TWO_PI.hi).round();
+        // Nearest integer by the 1.5 * 2^52 trick (`f64::round` is a libm
+        // call without SSE4.1; ties may go either way, which is harmless).
+        const MAGIC: f64 = 6_755_399_441_055_744.0;
+        let k = (self.hi / TWO_PI.hi + MAGIC) - MAGIC;
         if k == 0.0 {
             return self;
         }
@@ -214,19 +278,17 @@ pub(crate) fn sincos_dd(a: f64) -> (Dd, Dd) {
     let r4 = r2 * r2;
     let t = r2.hi;
     // sin r = r (1 - r^2/6 + r^4/120 - tail_s), tail_s = r^6/5040 - ...
-    let mut ts = 0.0;
-    let mut tc = 0.0;
-    let mut k = 22.0_f64;
-    while k >= 6.0 {
-        ts = 1.0 / ((k) * (k + 1.0)) * (1.0 - t * ts);
-        tc = 1.0 / ((k - 1.0) * k) * (1.0 - t * tc);
-        k -= 2.0;
+    // (nested: ts = 1/(6*7) (1 - r^2/(8*9) (1 - ...)), tc = 1/(5*6) (...)).
+    let (mut ts, mut tc) = (0.0, 0.0);
+    for (&a, &b) in SIN_TAIL.iter().zip(&COS_TAIL) {
+        ts = a * (1.0 - t * ts);
+        tc = b * (1.0 - t * tc);
     }
-    // ts now ~ 1/(6*7) (1 - r^2/(8*9)(...)), tc ~ 1/(5*6)(...)
-    let tail_s = t * t * t * ts / 120.0; // r^6/5040 (1 - ...)
-    let tail_c = t * t * t * tc / 24.0; // r^6/720 (1 - ...)
-    let s_inner = ((r4.div_f64(120.0) - r2.div_f64(6.0)) - Dd::from_f64(tail_s)).add_f64(1.0);
-    let c = ((r4.div_f64(24.0) - r2.mul_f64(0.5)) - Dd::from_f64(tail_c)).add_f64(1.0);
+    let t3 = t * t * t;
+    let tail_s = t3 * ts * INV120.hi; // r^6/5040 (1 - ...)
+    let tail_c = t3 * tc * INV24.hi; // r^6/720 (1 - ...)
+    let s_inner = ((r4 * INV120 - r2 * SIXTH) - Dd::from_f64(tail_s)).add_f64(1.0);
+    let c = ((r4 * INV24 - r2.mul_f64(0.5)) - Dd::from_f64(tail_c)).add_f64(1.0);
     let s = r * s_inner;
     if swap {
         (c, s)
@@ -271,7 +333,7 @@ impl Mul for Dd {
     #[inline]
     fn mul(self, b: Dd) -> Dd {
         let (p, e) = two_prod(self.hi, b.hi);
-        let e = self.hi.mul_add(b.lo, self.lo.mul_add(b.hi, e));
+        let e = self.hi * b.lo + (self.lo * b.hi + e);
         let (hi, lo) = quick_two_sum(p, e);
         Dd { hi, lo }
     }

@@ -64,7 +64,7 @@ const NU_RANGE: &str = "finite with |nu| <= 1500 (the validated domain)";
 const X_RANGE: &str = "finite, > 0 and <= 1500 (the validated domain)";
 
 use crate::error::{check, KernelError, Result};
-use crate::par::{fill, Par};
+use crate::par::{fill_weighted, Par};
 
 /// Validate `(nu, x)` against the domain and return `|nu|` (the function is
 /// even in `nu`).
@@ -139,6 +139,28 @@ pub fn region(nu: f64, x: f64) -> Region {
         return Region::Band;
     }
     Region::Line
+}
+
+/// Rough time (ns, one thread of the 2-core test machine) of
+/// [`k_imag_scaled_unchecked`] at `(nu, x)`, `nu >= 0`, for sharing a batch
+/// between threads only (a wrong guess costs time, never accuracy). It mimics
+/// [`region`] without its loops and logarithms: series for `x <= 1` or
+/// `x^2 <= 12 nu` (about where the terms grow 20x), the line rule for
+/// `x >= nu`, else the band where `nu - x < 3 nu^{1/3}` (`Phi <~ 5`) and the
+/// saddle rule beyond. The times are the per-region means measured by
+/// `benches/bessel.rs` on the `scripts/bench_bessel.py` grid.
+#[inline]
+fn cost_ns(nu: f64, x: f64) -> u32 {
+    let d = nu - x;
+    if x <= SERIES_X || (d > 0.0 && x * x <= 12.0 * nu) {
+        230
+    } else if d <= 0.0 {
+        420
+    } else if d * d * d < 27.0 * nu {
+        650
+    } else {
+        3000
+    }
 }
 
 /// `e^{pi nu / 2} K_{i nu}(x)` for `nu >= 0`, `x > 0`, without validation.
@@ -217,11 +239,13 @@ pub fn k_imag_batch(nu: &[f64], x: &[f64], scaled: bool, par: Par) -> Result<Vec
             right: x.len(),
         });
     }
+    let mut cost = Vec::with_capacity(nu.len());
     for (&n, &v) in nu.iter().zip(x) {
-        checked(n, v)?;
+        let (n, v) = checked(n, v)?;
+        cost.push(cost_ns(n, v));
     }
     let mut out = vec![0.0; nu.len()];
-    fill(par, &mut out, |i| {
+    fill_weighted(par, &mut out, &cost, |i| {
         let n = nu[i].abs();
         if scaled {
             k_imag_scaled_unchecked(n, x[i])
