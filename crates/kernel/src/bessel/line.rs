@@ -102,11 +102,13 @@ pub(crate) fn ks_line(nu: f64, x: f64, eps: f64) -> f64 {
     let a = (Dd::from_f64(nu) - cos_e.mul_f64(x)).to_f64();
     let big_e = Dd::prod(nu, eps) - sin_e.mul_f64(x);
     let e0 = big_e.hi;
-    let efun = |ep: f64| nu * ep - x * ep.sin();
     let d = (8.8 / p.sqrt()).min(0.9 * eps);
-    let g = (efun(eps - d).max(efun(eps + d)) - e0).max(0.0);
+    // G(d) = max E(eps -+ d) - E(eps) = p (1 - cos d) + |nu d - q sin d|.
+    let (sd, cd) = d.sin_cos();
+    let g = (p * (1.0 - cd) + (nu * d - q * sd).abs()).max(0.0);
     let h = 2.0 * std::f64::consts::PI * d / (39.0 + g);
-    let s_max = (1.0 + (40.0 + e0.max(0.0)) / p).acosh();
+    let ch_max = 1.0 + (40.0 + e0.max(0.0)) / p;
+    let s_max = ch_max.acosh();
     let n = (s_max / h).ceil() as usize;
     // Nodes 1..=k_small have s < 1 (series for ch - 1, sh - s).
     let mut k_small = ((1.0 / h) as usize).min(n);
@@ -116,7 +118,8 @@ pub(crate) fn ks_line(nu: f64, x: f64, eps: f64) -> f64 {
     while k_small < n && (k_small + 1) as f64 * h < 1.0 {
         k_small += 1;
     }
-    let phase_max = a.abs() * s_max + q.abs() * s_max.sinh();
+    // sh s_max = sqrt(ch_max^2 - 1).
+    let phase_max = a.abs() * s_max + q.abs() * ((ch_max - 1.0) * (ch_max + 1.0)).sqrt();
     let sum = if phase_max <= vmath::COS_MAX {
         0.5 + node_sum(k_small, n, h, p, q, a)
     } else {

@@ -176,7 +176,17 @@ pub fn k_imag_scaled_unchecked(nu: f64, x: f64) -> f64 {
         Region::Series => series::ks_series(nu, x),
         Region::Saddle => saddle::ks_saddle(nu, x),
         Region::Band => line::ks_line(nu, x, eps_min()),
-        Region::Line => line::ks_line(nu, x, (nu / x).acos().max(eps_min())),
+        Region::Line => {
+            // eps = max(acos(nu/x), eps_min); the cube root only where it can win.
+            let a = (nu / x).acos();
+            let s = line::EPS_SCALE;
+            let eps = if a * a * a * nu >= s * s * s {
+                a
+            } else {
+                a.max(eps_min())
+            };
+            line::ks_line(nu, x, eps)
+        }
     }
 }
 
