@@ -48,6 +48,18 @@ def bessel_k_imag(nu: ArrayLike, x: ArrayLike, scaled: bool = False) -> FloatOrA
     """
     if not isinstance(scaled, (bool, int)):
         raise TypeError(f"scaled must be a bool, got {type(scaled).__name__}")
+    if (
+        type(nu) is np.ndarray
+        and type(x) is np.ndarray
+        and nu.dtype == np.float64
+        and x.dtype == np.float64
+        and nu.ndim > 0
+        and nu.shape == x.shape
+    ):
+        # Equal-shape float64 arrays (the usual vectorised call): nothing to
+        # broadcast or convert, which saves most of the wrapper's time.
+        flat = _core.bessel_k_imag(nu.reshape(-1), x.reshape(-1), bool(scaled))
+        return flat.reshape(nu.shape)
     return broadcast_call(
         lambda n, v: _core.bessel_k_imag(n, v, bool(scaled)), (("nu", nu), ("x", x))
     )
