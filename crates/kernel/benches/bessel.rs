@@ -15,6 +15,8 @@
 //! `scripts/bench_bessel.py` (`nu` in [0, 60] by 24, `x` log-spaced in
 //! [0.01, 1] by 6 then linear in [2, 60] by 18): points, mean time per value
 //! and share of the total, each point's time the best of 5 rounds.
+//! `bessel_batch_script` times `k_imag_batch` on those 576 points, serial
+//! and on the rayon pool.
 //!
 //! `CARGO_TARGET_DIR=/tmp/targets/bessel cargo bench -p wedgecontact-kernel --bench bessel`
 
@@ -22,7 +24,10 @@ use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Through
 use std::collections::BTreeMap;
 use std::hint::black_box;
 use std::time::Instant;
-use wedgecontact_kernel::bessel::{k_imag_naive, k_imag_scaled_unchecked, region, Region};
+use wedgecontact_kernel::bessel::{
+    k_imag_batch, k_imag_naive, k_imag_scaled_unchecked, region, Region,
+};
+use wedgecontact_kernel::Par;
 
 /// Deterministic uniform numbers in [0, 1) (64-bit LCG, top 53 bits).
 struct Lcg(u64);
@@ -160,6 +165,18 @@ fn bench(c: &mut Criterion) {
         }
         g.finish();
     }
+    // The batch entry point on the script's grid, one thread and the pool:
+    // what `scripts/bench_bessel.py` times from Python, without Python.
+    let (nu, x): (Vec<f64>, Vec<f64>) = script_points().into_iter().unzip();
+    let mut g = c.benchmark_group("bessel_batch_script");
+    g.throughput(Throughput::Elements(nu.len() as u64));
+    g.sample_size(50);
+    for (name, par) in [("seq", Par::Seq), ("rayon", Par::Rayon)] {
+        g.bench_function(BenchmarkId::new("k_imag_batch", name), |b| {
+            b.iter(|| k_imag_batch(black_box(&nu), black_box(&x), false, par).unwrap())
+        });
+    }
+    g.finish();
 }
 
 criterion_group!(benches, bench);
