@@ -101,6 +101,7 @@ const LOG1P_TAIL: [f64; 8] = {
 /// `-ln r_j` of that double as a double-double (`hi`, `lo`), from
 /// `scripts/gen_dd_tables.py` (mpmath, 300 bits).
 #[rustfmt::skip]
+#[allow(clippy::approx_constant)] // generated; entry 127 is ln 2 itself
 const LN_TABLE: [(f64, f64, f64); 128] = [
     (1.0, 0.0, 0.0),
     (0.9884169884169884, 0.01165061721997525, 6.311738528333134e-19),
@@ -628,7 +629,7 @@ mod tests {
                 std::f64::consts::FRAC_PI_4,
                 0.707_106_781_186_547_5,
                 4.103_693_448_936_375_5e-17,
-                0.707_106_781_186_547_6,
+                std::f64::consts::FRAC_1_SQRT_2,
                 -2.668_756_516_137_723_2e-17,
             ),
         ] {

@@ -25,8 +25,12 @@
 //! (`d < eps`) grows it by `e^{G(d)}`, `G(d) = max E(eps -+ d) - E(eps)`, so the
 //! trapezoid error is ~`e^{G(d) - 2 pi d / h}`: `h = 2 pi d / (39 + G(d))`
 //! with `d = min(8.8 / sqrt(p), 0.9 eps)`. Truncation at `p (ch s - 1) = 40 + E^+`.
-//! `E` (up to ~1500 in size) and `a` are formed in double-double
-//! (`sin eps`, `cos eps` by `dd::sincos_dd`). Typically 12-60 nodes.
+//! `G(d) = p (1 - cos d) + |nu d - q sin d|` is formed directly (one
+//! `sin_cos`, no cancellation of the large `E`); `sh s_max` is
+//! `sqrt(ch^2 s_max - 1)`. `E` (up to ~1500 in size) and `a` are formed in
+//! double-double (`sin eps`, `cos eps` by `dd::sincos_dd`). Typically 12-60
+//! nodes. Cost: ~340 ns per value for `x >= nu` (about half in the node
+//! loop), ~600 ns in the band (two thirds in the node loop).
 //!
 //! Node loop: 8 independent partial sums over the nodes with the
 //! branch-free `exp`/`cos` of `vmath.rs` (~2 ulp each), compiled for

@@ -18,6 +18,12 @@
 //! | `x < nu`, `Phi < 5` (turning-point band) | trapezoid on `Im t = pi/2 - eps`, `eps = nu^{-1/3}` | `line.rs` |
 //! | `x >= nu`, `x > 1` | trapezoid on the line through the saddle, `eps = max(acos(nu/x), nu^{-1/3})` | `line.rs` |
 //!
+//! Cost per value, one thread of the 2-core test machine, mean over the
+//! 576 points of `scripts/bench_bessel.py` (`benches/bessel.rs`): series
+//! ~165 ns, line ~340 ns, band ~600 ns, saddle ~3 us. [`k_imag_batch`]
+//! shares a batch between threads by an estimate of these costs
+//! ([`par::fill_weighted`](crate::par::fill_weighted)), serially when small.
+//!
 //! `dd.rs` holds the double-double helpers for the large phases/exponents;
 //! `vmath.rs` the branch-free `exp`/`cos` of the line rules' node loop, run
 //! at the CPU's vector width. The band/saddle threshold `Phi = 5` is set by
@@ -147,17 +153,16 @@ pub fn region(nu: f64, x: f64) -> Region {
 /// [`region`] without its loops and logarithms: series for `x <= 1` or
 /// `x^2 <= 12 nu` (about where the terms grow 20x), the line rule for
 /// `x >= nu`, else the band where `nu - x < 3 nu^{1/3}` (`Phi <~ 5`) and the
-/// saddle rule beyond. The times are the per-region means measured by
-/// `benches/bessel.rs` on the `scripts/bench_bessel.py` grid.
+/// saddle rule beyond. The times are the per-region means (module docs).
 #[inline]
 fn cost_ns(nu: f64, x: f64) -> u32 {
     let d = nu - x;
     if x <= SERIES_X || (d > 0.0 && x * x <= 12.0 * nu) {
-        230
+        165
     } else if d <= 0.0 {
-        420
+        340
     } else if d * d * d < 27.0 * nu {
-        650
+        600
     } else {
         3000
     }
@@ -231,7 +236,11 @@ pub fn k_imag_scaled(nu: f64, x: f64) -> Result<f64> {
 /// Element-wise `K_{i nu}(x)` (or the scaled form) over two equal-length slices;
 /// fails on the first point outside the domain of [`k_imag`].
 ///
-/// `Par::Seq` and `Par::Rayon` return identical numbers.
+/// `Par::Seq` and `Par::Rayon` return identical numbers (each value is
+/// [`k_imag_scaled_unchecked`]'s). With `Par::Rayon` the points are split
+/// between threads by their estimated cost (a batch of expensive points,
+/// such as the saddle region at large `nu`, is spread too), and a batch
+/// estimated below ~80 us runs on the calling thread.
 ///
 /// ```
 /// use wedgecontact_kernel::{bessel::k_imag_batch, Par};

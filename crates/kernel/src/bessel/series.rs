@@ -23,6 +23,8 @@
 //! in the region; the `K_0`-like cancellation at `x ~ 1`, `nu ~ 0` gives
 //! ~2e-15), plus ~1e-16 * |arg Gamma| (<= 14 rad, f64) for `nu < 10`:
 //! measured <= 7e-15 (worst at `5 < nu < 10`, `x` small).
+//! Cost: ~165 ns per value on the `scripts/bench_bessel.py` grid, about half
+//! in the term loop and a quarter in the double-double `ln` (`dd.rs`).
 //! Sources: DLMF 10.25.2, 10.27.4, 10.45, 5.11.1 (Stirling), 5.4.3.
 
 use super::dd::{Dd, LN2, QUARTER_PI};
