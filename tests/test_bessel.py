@@ -122,6 +122,25 @@ def test_non_contiguous_and_other_dtypes():
     )
 
 
+def test_fast_paths_match_the_broadcast_path():
+    # Equal-shape float64 arrays and pairs of floats skip the broadcasting
+    # layer: same numbers, shapes and types as through it (lists go through it).
+    nu = np.linspace(0.0, 40.0, 12).reshape(3, 4)
+    x = np.linspace(0.05, 50.0, 12).reshape(3, 4)
+    ref = wc.bessel_k_imag(nu.tolist(), x.tolist())
+    for a, b in [(nu, x), (np.asfortranarray(nu), np.asfortranarray(x)), (nu.T, x.T)]:
+        out = wc.bessel_k_imag(a, b)
+        assert out.shape == a.shape and out.dtype == np.float64
+        np.testing.assert_array_equal(out, ref if a.shape == ref.shape else ref.T)
+    big = wc.bessel_k_imag(nu.astype(">f8"), x.astype(">f8"))
+    np.testing.assert_array_equal(big, ref)
+    v = wc.bessel_k_imag(float(nu[1, 2]), float(x[1, 2]), scaled=True)
+    assert type(v) is float
+    assert v == wc.bessel_k_imag(np.array(nu[1, 2]), np.array(x[1, 2]), scaled=True)
+    with pytest.raises(ValueError, match=r"nu .*1500"):
+        wc.bessel_k_imag(1501.0, 1.0)
+
+
 def test_shape_mismatch():
     with pytest.raises(ValueError, match="broadcast"):
         wc.bessel_k_imag([1.0, 2.0], [1.0, 2.0, 3.0])

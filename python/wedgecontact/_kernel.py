@@ -48,6 +48,9 @@ def bessel_k_imag(nu: ArrayLike, x: ArrayLike, scaled: bool = False) -> FloatOrA
     """
     if not isinstance(scaled, (bool, int)):
         raise TypeError(f"scaled must be a bool, got {type(scaled).__name__}")
+    if type(nu) is float and type(x) is float:
+        # Two Python floats: the scalar binding (same checks and errors).
+        return _core.bessel_k_imag_scalar(nu, x, bool(scaled))
     if (
         type(nu) is np.ndarray
         and type(x) is np.ndarray

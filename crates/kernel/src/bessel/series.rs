@@ -141,6 +141,9 @@ pub(crate) fn ks_series(nu: f64, x: f64) -> f64 {
     };
     let pref = if nu == 0.0 {
         1.0
+    } else if nu > 6.0 {
+        // 1 - e^{-2 pi nu} rounds to 1: the same bits without expm1.
+        (2.0 * std::f64::consts::PI * nu).sqrt()
     } else {
         let a = 2.0 * std::f64::consts::PI * nu;
         (a / -(-a).exp_m1()).sqrt()
