@@ -158,3 +158,36 @@ pub fn dot(a: &[f64], b: &[f64]) -> f64 {
     }
     (acc[0] + acc[1]) + (acc[2] + acc[3]) + tail
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::sync::atomic::{AtomicUsize, Ordering};
+
+    /// Every index is evaluated exactly once, whatever the cost profile.
+    #[test]
+    fn fill_weighted_evaluates_each_value_once() {
+        let profiles: Vec<Vec<u32>> = vec![
+            vec![],
+            vec![u32::MAX],
+            vec![0; 1000],
+            vec![1, u32::MAX, 1],
+            (0..5000)
+                .map(|i| if i > 4900 { 3000 } else { 165 })
+                .collect(),
+            (0..777).map(|i| (i * 37 % 1000) as u32 * 1000).collect(),
+        ];
+        for cost in &profiles {
+            let calls: Vec<AtomicUsize> = cost.iter().map(|_| AtomicUsize::new(0)).collect();
+            let mut out = vec![-1.0; cost.len()];
+            fill_weighted(Par::Rayon, &mut out, cost, |i| {
+                calls[i].fetch_add(1, Ordering::Relaxed);
+                i as f64
+            });
+            for (i, (o, c)) in out.iter().zip(&calls).enumerate() {
+                assert_eq!(*o, i as f64);
+                assert_eq!(c.load(Ordering::Relaxed), 1, "index {i}");
+            }
+        }
+    }
+}
