@@ -18,6 +18,12 @@
 //! | `x < nu`, `Phi < 5` (turning-point band) | trapezoid on `Im t = pi/2 - eps`, `eps = nu^{-1/3}` | `line.rs` |
 //! | `x >= nu`, `x > 1` | trapezoid on the line through the saddle, `eps = max(acos(nu/x), nu^{-1/3})` | `line.rs` |
 //!
+//! Cost per value, one thread of the 2-core test machine, mean over the
+//! 576 points of `scripts/bench_bessel.py` (`benches/bessel.rs`): series
+//! ~165 ns, line ~340 ns, band ~600 ns, saddle ~3 us. [`k_imag_batch`]
+//! shares a batch between threads by an estimate of these costs
+//! ([`par::fill_weighted`](crate::par::fill_weighted)), serially when small.
+//!
 //! `dd.rs` holds the double-double helpers for the large phases/exponents;
 //! `vmath.rs` the branch-free `exp`/`cos`/`sin_cos` of the line rules' and
 //! the saddle rule's node loops, run at the CPU's vector width. The
@@ -66,7 +72,7 @@ const NU_RANGE: &str = "finite with |nu| <= 1500 (the validated domain)";
 const X_RANGE: &str = "finite, > 0 and <= 1500 (the validated domain)";
 
 use crate::error::{check, KernelError, Result};
-use crate::par::{fill, Par};
+use crate::par::{fill_weighted, Par};
 
 /// Validate `(nu, x)` against the domain and return `|nu|` (the function is
 /// even in `nu`).
@@ -143,6 +149,27 @@ pub fn region(nu: f64, x: f64) -> Region {
     Region::Line
 }
 
+/// Rough time (ns, one thread of the 2-core test machine) of
+/// [`k_imag_scaled_unchecked`] at `(nu, x)`, `nu >= 0`, for sharing a batch
+/// between threads only (a wrong guess costs time, never accuracy). It mimics
+/// [`region`] without its loops and logarithms: series for `x <= 1` or
+/// `x^2 <= 12 nu` (about where the terms grow 20x), the line rule for
+/// `x >= nu`, else the band where `nu - x < 3 nu^{1/3}` (`Phi <~ 5`) and the
+/// saddle rule beyond. The times are the per-region means (module docs).
+#[inline]
+fn cost_ns(nu: f64, x: f64) -> u32 {
+    let d = nu - x;
+    if x <= SERIES_X || (d > 0.0 && x * x <= 12.0 * nu) {
+        165
+    } else if d <= 0.0 {
+        340
+    } else if d * d * d < 27.0 * nu {
+        600
+    } else {
+        3000
+    }
+}
+
 /// `e^{pi nu / 2} K_{i nu}(x)` for `nu >= 0`, `x > 0`, without validation.
 ///
 /// This is the hot path used by the wedge kernel. Inputs must be finite with
@@ -156,7 +183,17 @@ pub fn k_imag_scaled_unchecked(nu: f64, x: f64) -> f64 {
         Region::Series => series::ks_series(nu, x),
         Region::Saddle => saddle::ks_saddle(nu, x),
         Region::Band => line::ks_line(nu, x, eps_min()),
-        Region::Line => line::ks_line(nu, x, (nu / x).acos().max(eps_min())),
+        Region::Line => {
+            // eps = max(acos(nu/x), eps_min); the cube root only where it can win.
+            let a = (nu / x).acos();
+            let s = line::EPS_SCALE;
+            let eps = if a * a * a * nu >= s * s * s {
+                a
+            } else {
+                a.max(eps_min())
+            };
+            line::ks_line(nu, x, eps)
+        }
     }
 }
 
@@ -201,7 +238,11 @@ pub fn k_imag_scaled(nu: f64, x: f64) -> Result<f64> {
 /// Element-wise `K_{i nu}(x)` (or the scaled form) over two equal-length slices;
 /// fails on the first point outside the domain of [`k_imag`].
 ///
-/// `Par::Seq` and `Par::Rayon` return identical numbers.
+/// `Par::Seq` and `Par::Rayon` return identical numbers (each value is
+/// [`k_imag_scaled_unchecked`]'s). With `Par::Rayon` the points are split
+/// between threads by their estimated cost (a batch of expensive points,
+/// such as the saddle region at large `nu`, is spread too), and a batch
+/// estimated below ~80 us runs on the calling thread.
 ///
 /// ```
 /// use wedgecontact_kernel::{bessel::k_imag_batch, Par};
@@ -219,11 +260,13 @@ pub fn k_imag_batch(nu: &[f64], x: &[f64], scaled: bool, par: Par) -> Result<Vec
             right: x.len(),
         });
     }
+    let mut cost = Vec::with_capacity(nu.len());
     for (&n, &v) in nu.iter().zip(x) {
-        checked(n, v)?;
+        let (n, v) = checked(n, v)?;
+        cost.push(cost_ns(n, v));
     }
     let mut out = vec![0.0; nu.len()];
-    fill(par, &mut out, |i| {
+    fill_weighted(par, &mut out, &cost, |i| {
         let n = nu[i].abs();
         if scaled {
             k_imag_scaled_unchecked(n, x[i])
