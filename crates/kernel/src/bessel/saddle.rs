@@ -118,23 +118,8 @@ fn h_derivs(w: C, big_x: f64, nu: f64) -> [C; 4] {
     let sh = sh2.mul(ch2).scale(2.0);
     let sq = sh2.mul(sh2);
     let shm = if w.abs1() < 1.0 {
-        let t = w.mul(w);
-        // sh w - w = w t (1/6 + t/120 + ...)
-        let mut p = C::new(1.0 / 51_090_942_171_709_440_000.0, 0.0);
-        for &c in &[
-            1.0 / 121_645_100_408_832_000.0,
-            1.0 / 355_687_428_096_000.0,
-            1.0 / 1_307_674_368_000.0,
-            1.0 / 6_227_020_800.0,
-            1.0 / 39_916_800.0,
-            1.0 / 362_880.0,
-            1.0 / 5040.0,
-            1.0 / 120.0,
-            1.0 / 6.0,
-        ] {
-            p = p.mul(t).add(C::new(c, 0.0));
-        }
-        p.mul(t).mul(w)
+        let (re, im) = shm_series(w.re, w.im);
+        C::new(re, im)
     } else {
         sh.sub(w)
     };

@@ -140,32 +140,17 @@ const SIN_C: [f64; 8] = [
     -1.0 / 6.0,
 ];
 
-/// `cos y` for `|y| <= COS_MAX` (see the module docs), vectorisable.
+/// `cos y` for `|y| <= COS_MAX` (see the module docs), vectorisable: the
+/// cosine of [`sin_cos`] (the unused sine is optimised away when inlined).
 #[inline(always)]
 pub(crate) fn cos(y: f64) -> f64 {
-    let t = y * TWO_OVER_PI + MAGIC;
-    let nf = t - MAGIC;
-    let n = t.to_bits().wrapping_sub(MAGIC.to_bits());
-    let r = ((y - nf * PIO2_1) - nf * PIO2_2) - nf * PIO2_2T;
-    let z = r * r;
-    let mut pc = COS_C[0];
-    let mut ps = SIN_C[0];
-    for i in 1..COS_C.len() {
-        pc = pc * z + COS_C[i];
-        ps = ps * z + SIN_C[i];
-    }
-    let c = 1.0 + z * pc;
-    let s = r + r * (z * ps);
-    // Quadrant n mod 4: cos r, -sin r, -cos r, sin r.
-    let odd = (n & 1).wrapping_neg(); // all ones when n is odd
-    let v = (s.to_bits() & odd) | (c.to_bits() & !odd);
-    let sign = ((n.wrapping_add(1)) & 2) << 62;
-    f64::from_bits(v ^ sign)
+    sin_cos(y).1
 }
 
-/// `(sin y, cos y)` for `|y| <= COS_MAX`, vectorisable: the reduction and
-/// polynomials of [`cos`], the quadrant `n mod 4` selecting
-/// `(s, c), (c, -s), (-s, -c), (-c, s)` from `s = sin r`, `c = cos r`.
+/// `(sin y, cos y)` for `|y| <= COS_MAX`, vectorisable: reduction by
+/// `n = round(2 y / pi)` in three parts of `pi/2`, polynomials in `r^2`, the
+/// quadrant `n mod 4` selecting `(s, c), (c, -s), (-s, -c), (-c, s)` from
+/// `s = sin r`, `c = cos r`.
 #[inline(always)]
 pub(crate) fn sin_cos(y: f64) -> (f64, f64) {
     let t = y * TWO_OVER_PI + MAGIC;
