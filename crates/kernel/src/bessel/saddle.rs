@@ -62,6 +62,7 @@
 //! implementation are our own.
 
 use super::dd::Dd;
+use super::line::SHM;
 use super::vmath;
 
 #[derive(Clone, Copy, Debug)]
@@ -321,15 +322,9 @@ const STEP_TOL: f64 = 2e-6;
 #[inline(always)]
 fn sinh_small(a: f64) -> f64 {
     let t = a * a;
-    let mut p = 1.0 / 1_307_674_368_000.0;
-    for c in [
-        1.0 / 6_227_020_800.0,
-        1.0 / 39_916_800.0,
-        1.0 / 362_880.0,
-        1.0 / 5040.0,
-        1.0 / 120.0,
-        1.0 / 6.0,
-    ] {
+    // 1/15!, then 1/13! ... 1/3! (`line::SHM` holds 1/(2k+1)!, k = 1..=10).
+    let mut p = SHM[6];
+    for &c in SHM[..6].iter().rev() {
         p = p * t + c;
     }
     a + a * (t * p)
@@ -339,18 +334,9 @@ fn sinh_small(a: f64) -> f64 {
 #[inline(always)]
 fn shm_series(wr: f64, wi: f64) -> (f64, f64) {
     let (tr, ti) = (wr * wr - wi * wi, 2.0 * wr * wi);
-    let (mut pr, mut pi) = (1.0 / 51_090_942_171_709_440_000.0, 0.0);
-    for c in [
-        1.0 / 121_645_100_408_832_000.0,
-        1.0 / 355_687_428_096_000.0,
-        1.0 / 1_307_674_368_000.0,
-        1.0 / 6_227_020_800.0,
-        1.0 / 39_916_800.0,
-        1.0 / 362_880.0,
-        1.0 / 5040.0,
-        1.0 / 120.0,
-        1.0 / 6.0,
-    ] {
+    // 1/21!, then 1/19! ... 1/3! (`line::SHM`).
+    let (mut pr, mut pi) = (SHM[9], 0.0);
+    for &c in SHM[..9].iter().rev() {
         let r = pr * tr - pi * ti + c;
         pi = pr * ti + pi * tr;
         pr = r;
