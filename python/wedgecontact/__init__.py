@@ -8,8 +8,9 @@ Wedge(alpha, nu=0.3, face="sliding")
     The elastic-wedge kernel: ``.k_star(r, x, dz)`` and ``.green(r, x, dz)``.
 ALPHA_MIN, FREE_ALPHA_MIN
     Smallest supported apertures (sliding and clamped faces; free face).
-Scene, solve, Solution, ConvergenceError, ToleranceError, DomainError
-    The contact problem and its solver.
+Scene, solve, Solution, SolveOptions, ConvergenceError, ToleranceError, DomainError
+    The contact problem and its solver (the classes, fields, defaults and
+    exceptions are Rust's, from ``wedgecontact._core``).
 Punch
     Punch shapes: paraboloid, flat circle and rectangle, cone, sphere, height map.
 PhysicalScene, PhysicalSolution
@@ -34,7 +35,7 @@ from ._kernel import Wedge, bessel_k_imag
 from ._physical import PhysicalScene, PhysicalSolution
 from ._punch import Punch
 from ._report import Attempt
-from ._solver import Scene, Solution, solve, table1
+from ._solver import Scene, Solution, SolveOptions, solve, table1
 from ._sweep import SweepResults, sweep
 
 Face = _core.Face
@@ -73,6 +74,7 @@ __all__ = [
     "Punch",
     "Scene",
     "Solution",
+    "SolveOptions",
     "solve",
     "table1",
     "PhysicalScene",

@@ -9,7 +9,8 @@ import math
 import sys
 from typing import Any
 
-from ._cli_solve import SceneFileError, load_scene
+from . import _core
+from ._cli_solve import _KEYS_TEXT, SceneFileError, load_scene
 from ._errors import ConvergenceError
 
 __all__ = ["add_fit_parser", "read_curve"]
@@ -47,7 +48,8 @@ def _fit(args: argparse.Namespace) -> int:
     except SceneFileError as exc:
         print(f"wedgecontact: error: {exc}", file=sys.stderr)
         return 2
-    which: Any = ("compliance",) if args.fix_beta else ("compliance", "beta")
+    # Rust's default parameters, less beta with --fix-beta.
+    which: Any = _core.FIT_OPTIONS["params"][:1] if args.fix_beta else None
     try:
         res = fit_coating(scene, deltas, forces, fit=which, tol=args.tol, h=args.h)
     except ConvergenceError as exc:
@@ -96,7 +98,7 @@ def add_fit_parser(sub: Any) -> None:
         help="identify the coating (A, beta) from a measured curve (CSV delta,force)",
         description="Fit the coating law u = A q^beta to a measured force-indentation curve. "
         "The scene file gives the geometry and the starting values of A and beta "
-        "(SI units when it has any of the keys G, R1, R2, a, A, b, c, P, H: then delta in m, "
+        f"(SI units when it has any of the keys {_KEYS_TEXT}: then delta in m, "
         "force in N). Exit code 2 for invalid input or data that do not determine the "
         "coating, 1 if the fit does not converge.",
     )
@@ -105,11 +107,12 @@ def add_fit_parser(sub: Any) -> None:
     p.add_argument("--json", action="store_true", help="print the result as JSON")
     p.add_argument("--plot", metavar="PNG", help="draw data against fit (needs matplotlib)")
     p.add_argument("--fix-beta", action="store_true", help="keep the scene's beta, fit A only")
+    tol = _core.FIT_OPTIONS["tol"]
     p.add_argument(
         "--tol",
         type=float,
-        default=1e-3,
-        help="relative accuracy of the model forces (default 1e-3)",
+        default=tol,
+        help=f"relative accuracy of the model forces (default {tol:g})",
     )
     p.add_argument("--h", type=float, default=None, help="fixed node spacing instead of --tol")
     p.set_defaults(func=_fit)

@@ -8,12 +8,14 @@ import math
 import sys
 from typing import Any
 
+from . import _core
 from ._errors import ConvergenceError
 
-__all__ = ["add_solve_parser", "load_scene"]
+__all__ = ["add_solve_parser", "add_solve_options", "load_scene"]
 
-# Keys that only a scene in physical units has: they select PhysicalScene.
-_PHYSICAL_KEYS = {"G", "R1", "R2", "a", "A", "b", "c", "P", "H"}
+# Keys that only a scene in physical units has (Rust's serde keys): they select PhysicalScene.
+_PHYSICAL_KEYS = sorted(set(_core.PhysicalScene.fields) - set(_core.Scene.fields))
+_KEYS_TEXT = ", ".join(_PHYSICAL_KEYS)
 
 
 class SceneFileError(ValueError):
@@ -22,7 +24,7 @@ class SceneFileError(ValueError):
 
 def load_scene(path: str) -> Any:
     """A :class:`Scene` or :class:`PhysicalScene` from a JSON file: physical
-    when it has any of the keys G, R1, R2, a, A, b, c, P, H."""
+    when it has any key that only ``PhysicalScene`` has (G, R1, R2, a, A, b, c, P, H)."""
     from ._physical import PhysicalScene
     from ._solver import Scene
 
@@ -38,7 +40,7 @@ def load_scene(path: str) -> Any:
     if not isinstance(d, dict):
         raise SceneFileError(f"{path}: expected a JSON object of scene parameters")
     try:
-        if _PHYSICAL_KEYS & set(d):
+        if set(_PHYSICAL_KEYS) & set(d):
             return PhysicalScene.from_dict(d)
         return Scene.from_json(text)
     except (ValueError, TypeError) as exc:
@@ -58,7 +60,7 @@ def _solve(args: argparse.Namespace) -> int:
         print(f"wedgecontact: error: {exc}", file=sys.stderr)
         return 2
     try:
-        sol: Any = solve(scene, tol=args.tol, h=args.h, method=args.method, domain=args.domain)
+        sol: Any = solve(scene, **solve_options(args))
     except ConvergenceError as exc:
         print(f"wedgecontact: error: {exc}", file=sys.stderr)
         return 1
@@ -107,13 +109,34 @@ def _solve(args: argparse.Namespace) -> int:
     return 0
 
 
+def add_solve_options(p: argparse.ArgumentParser) -> None:
+    """``--tol``, ``--h``, ``--method``, ``--domain``: choices and defaults from Rust."""
+    d = _core.SolveOptions()
+    p.add_argument(
+        "--tol", type=float, default=d.tol, help=f"target relative error of P (default {d.tol:g})"
+    )
+    p.add_argument("--h", type=float, default=d.h, help="fixed node spacing instead of --tol")
+    p.add_argument("--method", default=d.method, choices=_core.Method.names)
+    p.add_argument(
+        "--domain",
+        default=d.domain,
+        choices=_core.Domain.names,
+        help="rectangle: chosen from the scene (auto) or the paper's S (fixed)",
+    )
+
+
+def solve_options(args: argparse.Namespace) -> dict:
+    """The solve options a parser of :func:`add_solve_options` read."""
+    return {k: getattr(args, k) for k in ("tol", "h", "method", "domain")}
+
+
 def add_solve_parser(sub: Any) -> None:
     """Register ``solve`` on the CLI's subparsers."""
     p = sub.add_parser(
         "solve",
-        help="solve a scene JSON file (dimensionless, or SI units with keys G, R1, R2, a, b, c, ...)",
+        help=f"solve a scene JSON file (dimensionless, or SI units with keys {_KEYS_TEXT})",
         description="Solve the scene in a JSON file and print force, centre, contact size, "
-        "method and error estimate. A scene with any of the keys G, R1, R2, a, A, b, c, P, H "
+        f"method and error estimate. A scene with any of the keys {_KEYS_TEXT} "
         "is in SI units (wedgecontact.PhysicalScene), otherwise dimensionless (wedgecontact.Scene). "
         "Exit code 2 for an invalid scene (also: a contact reaching the rectangle with "
         "--domain fixed), 1 if the solver does not converge.",
@@ -123,15 +146,5 @@ def add_solve_parser(sub: Any) -> None:
         "--out", metavar="RESULT.json", help="write the full result (pressure grid included)"
     )
     p.add_argument("--plot", metavar="PNG", help="draw the pressure (needs matplotlib)")
-    p.add_argument(
-        "--tol", type=float, default=1e-4, help="target relative error of P (default 1e-4)"
-    )
-    p.add_argument("--h", type=float, default=None, help="fixed node spacing instead of --tol")
-    p.add_argument("--method", default="auto", choices=["auto", "picard", "newton"])
-    p.add_argument(
-        "--domain",
-        default="auto",
-        choices=["auto", "fixed"],
-        help="rectangle: chosen from the scene (auto) or the paper's S (fixed)",
-    )
+    add_solve_options(p)
     p.set_defaults(func=_solve)

@@ -6,6 +6,8 @@ wrappers in ``wedgecontact`` add numpy broadcasting and type checks.
 
 from typing import Any, ClassVar, Dict, List, Optional, Tuple, Union, final
 
+from typing_extensions import Self
+
 import numpy as np
 from numpy.typing import NDArray
 
@@ -47,6 +49,7 @@ def bessel_k_imag_naive(nu: NDArray[np.float64], x: NDArray[np.float64]) -> NDAr
 
 @final
 class Face:
+    names: ClassVar[List[str]]
     SLIDING: ClassVar[Face]
     CLAMPED: ClassVar[Face]
     FREE: ClassVar[Face]
@@ -57,6 +60,7 @@ class Face:
 
 @final
 class Method:
+    names: ClassVar[List[str]]
     AUTO: ClassVar[Method]
     PICARD: ClassVar[Method]
     NEWTON: ClassVar[Method]
@@ -67,6 +71,7 @@ class Method:
 
 @final
 class Domain:
+    names: ClassVar[List[str]]
     AUTO: ClassVar[Domain]
     FIXED: ClassVar[Domain]
     @property
@@ -103,72 +108,158 @@ class Wedge:
         self, r: NDArray[np.float64], x: NDArray[np.float64], dz: NDArray[np.float64]
     ) -> NDArray[np.float64]: ...
 
-@final
 class Scene:
-    """A validated scene (raises ValueError naming a bad parameter)."""
+    """A validated scene, frozen, built from keywords through Rust's serde form.
 
-    @staticmethod
-    def from_dict(d: Dict[str, Any]) -> Scene:
-        """From the Rust serde form (``load`` tagged by its kind) as Python objects."""
-    @staticmethod
-    def from_json(s: str) -> Scene: ...
-    def to_rust_json(self) -> str: ...
+    Attributes are the serde fields (``Scene.fields``), read from Rust.
+    """
 
-@final
+    fields: ClassVar[List[str]]
+    def __new__(cls, *, _form: Optional[Scene] = None, **kwargs: Any) -> Self: ...
+    def __getattr__(self, name: str) -> Any: ...
+    @property
+    def problem(self) -> str: ...
+    @property
+    def force_control(self) -> bool: ...
+    def to_dict(self) -> Dict[str, Any]: ...
+    def to_json(self) -> str: ...
+    @classmethod
+    def from_json(cls, s: str) -> Self: ...
+    @classmethod
+    def from_dict(cls, d: Dict[str, Any]) -> Self: ...
+    def replace(self, **changes: Any) -> Self: ...
+    def __eq__(self, other: object, /) -> bool: ...
+    def __hash__(self) -> int: ...
+    def __reduce__(self) -> Tuple[Any, Tuple[str]]: ...
+
 class Solution:
-    def to_dict(self) -> Dict[str, Any]:
+    """A converged solution: the serde fields of Rust's ``Solution``, grids as numpy arrays."""
+
+    def __new__(cls, raw: Solution, scene: Any = None) -> Self: ...
+    def __getattr__(self, name: str) -> Any: ...
+    @property
+    def fields(self) -> List[str]: ...
+    @property
+    def contact_size(self) -> Tuple[float, float]: ...
+    def to_serde(self) -> Dict[str, Any]:
         """Every field of the Rust ``Solution`` in its serde form."""
-    def pressure_at(
+    def _pressure_at(
         self, x: NDArray[np.float64], y: NDArray[np.float64]
     ) -> NDArray[np.float64]: ...
 
-def solve(
-    scene: Scene,
-    tol: float = 1e-4,
-    h: Optional[float] = None,
-    method: Union[Method, str, None] = None,
-    max_iter: Optional[int] = None,
-    kernel_tol: Optional[float] = None,
-    domain: Union[Domain, str, None] = None,
-) -> Solution:
+@final
+class SolveOptions:
+    """The options of a solve with Rust's defaults (``SolveOptions().tol``)."""
+
+    fields: ClassVar[List[str]]
+    def __new__(cls, **kwargs: Any) -> SolveOptions: ...
+    def __getattr__(self, name: str) -> Any: ...
+    def to_dict(self) -> Dict[str, Any]: ...
+
+@final
+class Attempt:
+    """One method run on one grid (Rust ``method::Attempt``)."""
+
+    fields: ClassVar[List[str]]
+    def __new__(cls, *args: Any, **kwargs: Any) -> Attempt: ...
+    def __getattr__(self, name: str) -> Any: ...
+    @property
+    def residual(self) -> float: ...
+    def to_dict(self) -> Dict[str, Any]: ...
+    @staticmethod
+    def _from_dict(d: Dict[str, Any]) -> Attempt: ...
+    def __eq__(self, other: object, /) -> bool: ...
+    def __reduce__(self) -> Tuple[Any, Tuple[Dict[str, Any]]]: ...
+
+class ConvergenceError(RuntimeError):
+    method: str
+    iterations: int
+    residual: float
+    hint: str
+    attempts: List[Attempt]
+    def __init__(
+        self,
+        message: str,
+        method: str = ...,
+        iterations: int = ...,
+        residual: float = ...,
+        hint: str = ...,
+        attempts: Any = None,
+    ) -> None: ...
+    def __reduce__(self) -> Tuple[Any, Tuple[Any, ...]]: ...
+
+@final
+class ToleranceError(ConvergenceError):
+    tol: float
+    best: Any
+    @property
+    def estimate(self) -> float: ...
+    def __init__(  # type: ignore[override]
+        self, message: str, tol: float = ..., best: Any = None, hint: str = ...
+    ) -> None: ...
+
+@final
+class DomainError(ValueError):
+    rectangle: Tuple[float, float, float, float]
+    side: str
+    suggested_eps: float
+    def __init__(
+        self,
+        message: str,
+        rectangle: Tuple[float, float, float, float] = ...,
+        side: str = ...,
+        suggested_eps: float = ...,
+    ) -> None: ...
+    def __reduce__(self) -> Tuple[Any, Tuple[Any, ...]]: ...
+
+@final
+class IdentifiabilityError(ValueError):
+    reason: str
+    hint: str
+    def __init__(self, message: str, reason: str = ..., hint: str = ...) -> None: ...
+    def __reduce__(self) -> Tuple[Any, Tuple[Any, ...]]: ...
+
+def solve(scene: Scene, **options: Any) -> Solution:
     """Solve with the GIL released; Ctrl-C raises KeyboardInterrupt."""
 
 def curve(
-    scenes: List[Scene],
-    warm: bool = True,
-    tol: float = 1e-4,
-    h: Optional[float] = None,
-    method: Union[Method, str, None] = None,
-    max_iter: Optional[int] = None,
-    kernel_tol: Optional[float] = None,
-    domain: Union[Domain, str, None] = None,
+    scenes: List[Scene], warm: bool = True, **options: Any
 ) -> Tuple[List[Solution], Optional[Exception]]:
     """Solve in order, each warm-started from the previous when ``warm``: the
     solutions before the first failure, and that failure (None if none)."""
 
-def table1(
-    tol: float = 1e-4,
-    h: Optional[float] = None,
-    method: Union[Method, str, None] = None,
-    domain: Union[Domain, str, None] = None,
-) -> List[Dict[str, Any]]:
+def table1(**options: Any) -> List[Dict[str, Any]]:
     """Table 1 of the paper, one dict per row."""
 
-@final
-class PhysicalScene:
-    """A validated scene in SI units (serde keys G, nu, R1, R2, a, A, beta, b, c, delta, P, gamma, H)."""
+def punch_form(d: Dict[str, Any]) -> Dict[str, Any]:
+    """A punch's serde form checked by Rust (canonical dict)."""
 
-    @staticmethod
-    def from_dict(d: Dict[str, Any]) -> PhysicalScene: ...
-    @staticmethod
-    def from_json(s: str) -> PhysicalScene: ...
-    @staticmethod
-    def from_scene(scene: Scene, g: float, b: float) -> PhysicalScene: ...
+FIT_OPTIONS: Dict[str, Any]
+
+class PhysicalScene:
+    """A validated scene in SI units, frozen, built from keywords through Rust's serde form."""
+
+    fields: ClassVar[List[str]]
+    def __new__(cls, *, _form: Optional[PhysicalScene] = None, **kwargs: Any) -> Self: ...
+    def __getattr__(self, name: str) -> Any: ...
+    @classmethod
+    def from_dict(cls, d: Dict[str, Any]) -> Self: ...
+    @classmethod
+    def from_json(cls, s: str) -> Self: ...
+    @classmethod
+    def from_scene(cls, scene: Scene, G: float, b: float) -> Self: ...
+    def replace(self, **changes: Any) -> Self: ...
+    def to_dict(self) -> Dict[str, Any]: ...
     def to_json(self) -> str: ...
     @property
     def theta(self) -> float: ...
-    def to_scene(self) -> Scene: ...
+    @property
+    def force_control(self) -> bool: ...
+    def _to_scene(self) -> Scene: ...
     def solution_to_si(self, sol: Solution) -> PhysicalSolution: ...
+    def __eq__(self, other: object, /) -> bool: ...
+    def __hash__(self) -> int: ...
+    def __reduce__(self) -> Tuple[Any, Tuple[str]]: ...
 
 @final
 class PhysicalSolution:
@@ -180,16 +271,13 @@ class PhysicalSolution:
         self, x: NDArray[np.float64], y: NDArray[np.float64]
     ) -> NDArray[np.float64]: ...
 
-def contact_size(sol: Solution) -> Tuple[float, float]:
-    """Semi-axes of the contact set along x and y (dimensionless)."""
-
 def fit_coating(
     scene: Scene,
     deltas: NDArray[np.float64],
     forces: NDArray[np.float64],
-    fit: List[str],
+    fit: Optional[List[str]],
     weights: Optional[NDArray[np.float64]],
-    tol: float,
+    tol: Optional[float],
     h: Optional[float],
 ) -> Dict[str, Any]:
     """Coating fit of a dimensionless scene (GIL released): compliance, beta, stderr,
@@ -200,9 +288,9 @@ def fit_coating_physical(
     scene: PhysicalScene,
     deltas: NDArray[np.float64],
     forces: NDArray[np.float64],
-    fit: List[str],
+    fit: Optional[List[str]],
     weights: Optional[NDArray[np.float64]],
-    tol: float,
+    tol: Optional[float],
     h: Optional[float],
 ) -> Dict[str, Any]:
     """Coating fit in SI units: compliance (m/Pa^beta), beta, stderr, covariance,

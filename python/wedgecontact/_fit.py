@@ -14,6 +14,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from . import _core
 from ._arrays import as_real, as_real_array
 from ._physical import PhysicalScene
 from ._scene import SceneLike
@@ -73,27 +74,12 @@ class CoatingFit:
     def to_dict(self) -> dict[str, Any]:
         """Plain JSON-safe data (NaN as None; the scene as its JSON object)."""
         import json
-        import math
 
-        def clean(v: float) -> float | None:
-            return v if math.isfinite(v) else None
+        from ._io import clean
 
-        return {
-            "compliance": self.compliance,
-            "beta": self.beta,
-            "stderr": [clean(s) for s in self.stderr],
-            "covariance": [[clean(float(v)) for v in row] for row in self.covariance],
-            "residuals": [float(v) for v in self.residuals],
-            "deltas": [float(v) for v in self.deltas],
-            "forces": [float(v) for v in self.forces],
-            "forces_fitted": [float(v) for v in self.forces_fitted],
-            "iterations": self.iterations,
-            "h": self.h,
-            "error_estimate": clean(self.error_estimate),
-            "residual_std": self.residual_std,
-            "units": self.units,
-            "scene": json.loads(self.scene.to_json()),
-        }
+        d = {f.name: getattr(self, f.name) for f in dataclasses.fields(self)}
+        d["scene"] = json.loads(self.scene.to_json())
+        return dict(clean(d))
 
     def plot(self, path: str | None = None) -> Any:
         """Measured forces against the fitted curve, and the relative residuals
@@ -142,9 +128,9 @@ def fit_coating(
     deltas: ArrayLike,
     forces: ArrayLike,
     *,
-    fit: Sequence[str] = ("compliance", "beta"),
+    fit: Sequence[str] | None = None,
     weights: ArrayLike | None = None,
-    tol: float = 1e-3,
+    tol: float | None = None,
     h: float | None = None,
 ) -> CoatingFit:
     """Fit the coating law ``u = A q^beta`` of ``scene`` to a measured curve.
@@ -158,11 +144,13 @@ def fit_coating(
     deltas, forces : 1-D arrays
         The measured curve: indentations and forces (m and N for a
         PhysicalScene); positive, forces increasing with delta.
-    fit : sequence of "compliance", "beta"
-        The parameters to fit; ``("compliance",)`` keeps ``beta`` fixed.
+    fit : sequence of parameter names, or None
+        The parameters to fit (default: both, ``FIT_OPTIONS["params"]`` of
+        Rust's ``FitOptions``); ``("compliance",)`` keeps ``beta`` fixed.
     weights : 1-D array or None
         Relative weights of the points (default equal).
-    tol : float
+    tol : float or None
+        (default: Rust's ``FitOptions``, ``FIT_OPTIONS["tol"]``)
         Target relative error of the model forces (chooses the grid when ``h``
         is None) and the convergence test of the fit.
     h : float or None
@@ -177,33 +165,24 @@ def fit_coating(
     ConvergenceError
         The fit or a contact solve did not converge.
     """
-    if isinstance(fit, str) or not all(isinstance(p, str) for p in fit):
-        raise TypeError('fit must be a sequence of str, e.g. ("compliance", "beta")')
+    if fit is not None and (isinstance(fit, str) or not all(isinstance(p, str) for p in fit)):
+        raise TypeError(f"fit must be a sequence of str, e.g. {tuple(_core.FIT_OPTIONS['params'])}")
     d, p = _data(deltas, "deltas"), _data(forces, "forces")
     w = None if weights is None else _data(weights, "weights")
-    tol = as_real(tol, "tol")
+    if tol is not None:
+        tol = as_real(tol, "tol")
     if h is not None:
         h = as_real(h, "h")
     if not isinstance(scene, SceneLike):
         raise TypeError(f"scene must be a Scene or PhysicalScene, got {type(scene).__name__}")
-    raw, dim, fitted = scene._fit_coating(d, p, list(fit), w, tol, h)
-    cov = np.array(raw["covariance"], dtype=np.float64)
-    arrays = (cov, dim["residuals"], raw["forces_fitted"], d.copy(), p.copy())
-    for a in arrays:
-        a.flags.writeable = False
-    return CoatingFit(
-        compliance=float(raw["compliance"]),
-        beta=float(raw["beta"]),
-        stderr=(float(raw["stderr"][0]), float(raw["stderr"][1])),
-        covariance=arrays[0],
-        residuals=arrays[1],
-        forces_fitted=arrays[2],
-        iterations=int(dim["iterations"]),
-        scene=fitted,
-        deltas=arrays[3],
-        forces=arrays[4],
-        h=float(dim["h"]),
-        error_estimate=float(dim["error_estimate"]),
-        residual_std=float(dim["residual_std"]),
-        units=scene.units,
-    )
+    raw, dim, fitted = scene._fit_coating(d, p, None if fit is None else list(fit), w, tol, h)
+    # The result's fields are Rust's: the SI ones over the dimensionless ones.
+    values = {**dim, **raw, "scene": fitted, "deltas": d.copy(), "forces": p.copy()}
+    kw: dict[str, Any] = {f.name: values.get(f.name) for f in dataclasses.fields(CoatingFit)}
+    for name, v in kw.items():
+        if isinstance(v, (list, np.ndarray)) and name != "stderr":
+            v = np.array(v, dtype=np.float64)
+            v.flags.writeable = False
+            kw[name] = v
+    kw.update(stderr=tuple(float(v) for v in kw["stderr"]), units=scene.units)
+    return CoatingFit(**kw)

@@ -1,7 +1,8 @@
 """Punch shapes ``f(x, y)``: the paper's paraboloid, flat ends, cone, sphere, height maps.
 
-The shapes and their checks live in Rust (``wedgecontact_solver::punch::Profile``);
-a :class:`Punch` is its serde form, validated when a scene is built.
+The shapes and their checks live in Rust (``wedgecontact_solver::punch::Profile``):
+a :class:`Punch` is its serde form, checked by Rust when it is made (kinds,
+fields and ranges are Rust's; the constructors here only name the arguments).
 """
 
 from __future__ import annotations
@@ -13,19 +14,9 @@ from typing import Any, Dict, Optional, Tuple
 import numpy as np
 from numpy.typing import ArrayLike
 
-from ._arrays import as_real
+from . import _core
 
 __all__ = ["Punch"]
-
-_KINDS = {
-    "paraboloid": ("a0", "b0"),
-    "flat_circle": ("radius",),
-    "flat_rectangle": ("half_x", "half_y"),
-    "cone": ("slope",),
-    "sphere": ("radius",),
-    "height_map": ("x", "y", "f"),
-}
-
 
 def _array(v: Any, name: str, ndim: int) -> Any:
     try:
@@ -37,14 +28,6 @@ def _array(v: Any, name: str, ndim: int) -> Any:
     if not np.isfinite(a).all():
         raise ValueError(f"invalid punch.{name}: every value must be finite")
     return a.tolist()
-
-
-def _finite(v: Any, name: str) -> float:
-    x = as_real(v, name)
-    if not math.isfinite(x):
-        # JSON, the form handed to Rust, has no NaN or infinity: refuse here.
-        raise ValueError(f"invalid {name} = {x}: must be finite")
-    return x
 
 
 class Punch:
@@ -71,44 +54,44 @@ class Punch:
     __slots__ = ("kind", "params")
 
     def __init__(self, kind: str, params: Dict[str, Any]) -> None:
-        if kind not in _KINDS:
-            raise ValueError(f"invalid punch kind = {kind!r}: must be one of {', '.join(_KINDS)}")
-        self.kind: str = kind
-        self.params: Dict[str, Any] = dict(params)
+        if not isinstance(kind, str):
+            raise TypeError(f"punch kind must be a str, got {type(kind).__name__}")
+        if not isinstance(params, dict):
+            raise TypeError(f"punch params must be a dict, got {type(params).__name__}")
+        ((k, p),) = _core.punch_form({kind: params}).items()
+        self.kind: str = k
+        self.params: Dict[str, Any] = dict(p)
 
     @staticmethod
-    def _make(kind: str, x0: float, y0: float, **values: Any) -> Punch:
-        p = {k: _finite(v, f"punch.{k}") for k, v in values.items()}
-        p["x0"] = _finite(x0, "punch.x0")
-        p["y0"] = _finite(y0, "punch.y0")
-        return Punch(kind, p)
+    def _make(kind: str, **values: Any) -> Punch:
+        return Punch(kind, values)
 
     @classmethod
     def paraboloid(cls, a0: float, b0: float, x0: float = 0.0, y0: float = 0.0) -> Punch:
         """The paper's elliptic paraboloid ``a0 (x - x0)^2 + b0 (y - y0)^2``."""
-        return cls._make("paraboloid", x0, y0, a0=a0, b0=b0)
+        return cls._make("paraboloid", a0=a0, b0=b0, x0=x0, y0=y0)
 
     @classmethod
     def flat_circle(cls, radius: float, x0: float = 0.0, y0: float = 0.0) -> Punch:
         """A flat end of the given radius (``f = 0`` on the disk)."""
-        return cls._make("flat_circle", x0, y0, radius=radius)
+        return cls._make("flat_circle", radius=radius, x0=x0, y0=y0)
 
     @classmethod
     def flat_rectangle(
         cls, half_x: float, half_y: float, x0: float = 0.0, y0: float = 0.0
     ) -> Punch:
         """A flat rectangular end ``|x - x0| <= half_x, |y - y0| <= half_y``."""
-        return cls._make("flat_rectangle", x0, y0, half_x=half_x, half_y=half_y)
+        return cls._make("flat_rectangle", half_x=half_x, half_y=half_y, x0=x0, y0=y0)
 
     @classmethod
     def cone(cls, slope: float, x0: float = 0.0, y0: float = 0.0) -> Punch:
         """A cone ``f = slope * rho`` with its apex at ``(x0, y0)``."""
-        return cls._make("cone", x0, y0, slope=slope)
+        return cls._make("cone", slope=slope, x0=x0, y0=y0)
 
     @classmethod
     def sphere(cls, radius: float, x0: float = 0.0, y0: float = 0.0) -> Punch:
         """The exact sphere ``R - sqrt(R^2 - rho^2)`` (no contact beyond ``rho = R``)."""
-        return cls._make("sphere", x0, y0, radius=radius)
+        return cls._make("sphere", radius=radius, x0=x0, y0=y0)
 
     @classmethod
     def height_map(
@@ -120,8 +103,8 @@ class Punch:
             "x": _array(x, "x", 1),
             "y": _array(y, "y", 1),
             "f": _array(f, "f", 2),
-            "x0": _finite(x0, "punch.x0"),
-            "y0": _finite(y0, "punch.y0"),
+            "x0": x0,
+            "y0": y0,
         }
         return Punch("height_map", p)
 
@@ -165,18 +148,10 @@ class Punch:
             raise ValueError(
                 'invalid punch: expected an object with one key, the kind (e.g. "cone")'
             )
-        kind, values = next(iter(d.items()))
-        if kind not in _KINDS or not isinstance(values, dict):
-            raise ValueError(f"invalid punch kind = {kind!r}: must be one of {', '.join(_KINDS)}")
-        known = set(_KINDS[kind]) | {"x0", "y0"}
-        unknown = sorted(set(values) - known)
-        if unknown:
-            raise ValueError(f"invalid punch: unknown field(s) {', '.join(unknown)} for {kind}")
-        missing = [k for k in _KINDS[kind] if k not in values]
-        if missing:
-            raise ValueError(f"invalid punch: missing field(s) {', '.join(missing)} for {kind}")
-        builder = getattr(cls, kind)
-        return builder(**values)
+        ((kind, values),) = d.items()
+        if not isinstance(values, dict):
+            raise ValueError(f"invalid punch {kind!r}: expected an object of its fields")
+        return cls(kind, values)
 
     def __eq__(self, other: object) -> bool:
         return isinstance(other, Punch) and self.to_dict() == other.to_dict()

@@ -5,7 +5,6 @@ from __future__ import annotations
 
 from typing import Any, ClassVar, Dict, List, Optional, Protocol, Tuple, runtime_checkable
 
-from ._arrays import DomainArg, MethodArg
 
 __all__ = ["SceneLike"]
 
@@ -23,28 +22,21 @@ class SceneLike(Protocol):
     def force_control(self) -> bool:
         """True when the force is given (the indentation is then an unknown)."""
 
-    def solve(
-        self,
-        tol: float = 1e-4,
-        h: Optional[float] = None,
-        method: MethodArg = "auto",
-        max_iter: Optional[int] = None,
-        kernel_tol: Optional[float] = None,
-        domain: DomainArg = "auto",
-    ) -> Any:
-        """The solution, in the scene's units (see :func:`wedgecontact.solve`)."""
+    def solve(self, **options: Any) -> Any:
+        """The solution, in the scene's units (see :func:`wedgecontact.solve`;
+        ``options`` are those of :class:`wedgecontact.SolveOptions`)."""
 
     def with_load(
         self, *, delta: Optional[float] = None, force: Optional[float] = None
     ) -> SceneLike:
         """A copy under displacement control at ``delta`` or force control at ``force``."""
 
-    def _solve_curve(self, scenes: List[Any], warm: bool, **solve_kwargs: Any) -> List[Any]:
+    def _solve_curve(self, scenes: List[Any], warm: bool, **options: Any) -> List[Any]:
         """Solve ``scenes`` (copies of this scene at other loads) in order, each
         warm-started from the previous one when ``warm`` (for :func:`wedgecontact.curve`)."""
 
     def _fit_coating(
-        self, deltas: Any, forces: Any, fit: List[str], weights: Any, tol: float, h: Any
+        self, deltas: Any, forces: Any, fit: Optional[List[str]], weights: Any, tol: Any, h: Any
     ) -> Tuple[Dict[str, Any], Dict[str, Any], SceneLike]:
         """The Rust coating fit on this scene (for :func:`wedgecontact.fit_coating`):
         the raw result, its dimensionless part and the fitted scene."""

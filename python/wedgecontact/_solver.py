@@ -1,47 +1,38 @@
-"""The contact problem: Scene, solve, Solution, Table 1."""
+"""The contact problem: Scene, solve, Solution, Table 1.
+
+The classes derive from Rust's (``wedgecontact._core``): the fields, their
+defaults and ranges are those of the Rust structs' serde forms; here are the
+docs, numpy broadcasting, plots and the calls into the solver.
+"""
 
 from __future__ import annotations
 
-import dataclasses
-import json
-import math
 from typing import Any, ClassVar, Dict, List, Optional, Tuple
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from . import _core
-from ._arrays import (
-    DomainArg,
-    FloatOrArray,
-    MethodArg,
-    as_real,
-    broadcast_call,
-    enum_name,
-    serde_inf,
-)
+from ._arrays import FloatOrArray, broadcast_call
 from ._errors import ToleranceError
 from ._kernel import Wedge
 from ._punch import Punch
 from ._report import Attempt
 from ._scene import SceneLike
 
-__all__ = ["Scene", "Solution", "solve", "table1"]
+__all__ = ["Scene", "Solution", "SolveOptions", "solve", "table1"]
 
-_FACES = {
-    "a": "sliding",
-    "sliding": "sliding",
-    "b": "clamped",
-    "clamped": "clamped",
-    "c": "free",
-    "free": "free",
-}
-_REAL_FIELDS = ("alpha", "nu", "lam", "eps", "a0", "b0", "compliance", "beta", "delta", "gamma")
-_LOAD_FIELDS = ("delta", "gamma", "force", "center")
+#: The options of a solve with their defaults (``SolveOptions().tol``), from Rust.
+SolveOptions = _core.SolveOptions
 
 
-@dataclasses.dataclass(frozen=True)
-class Scene:
+def _punch(scene: Any) -> Optional[Punch]:
+    """The punch of a scene (its serde dict, or None) as a :class:`Punch`."""
+    form = scene.to_dict().get("punch")
+    return None if form is None else Punch.from_dict(form)
+
+
+class Scene(_core.Scene):
     """A contact problem in the dimensionless variables of the paper (spec section 4).
 
     Parameters
@@ -77,111 +68,46 @@ class Scene:
         ``a0``, ``b0`` (which are ignored when a punch is given). Flat bases
         must lie strictly inside ``S``; no bounded base may reach the edge.
 
-    The defaults are the scene of the paper's Table 1 with ``A = 0.3``.
-    Invalid values raise ValueError naming the parameter and its valid range.
+    Pass the parameters by keyword. The defaults are the scene of the paper's
+    Table 1 with ``A = 0.3`` (Rust's ``Scene::default``); ``Scene.fields``
+    lists the keywords, which are also the attributes. Invalid values raise
+    ValueError naming the parameter and its valid range (TypeError for a
+    value of the wrong type). The class is Rust's (``wedgecontact._core.Scene``,
+    frozen, built through the serde form of ``solver::Scene``); this one adds
+    the methods that call the solver.
     """
 
-    face: str = "sliding"
-    alpha: float = math.pi / 2
-    nu: float = 0.3
-    lam: float = 1.0
-    eps: float = 0.5
-    a0: float = 0.3
-    b0: float = 0.05
-    compliance: float = 0.3
-    beta: float = 0.4
-    delta: float = 0.05
-    gamma: float = 0.0
-    force: Optional[float] = None
-    center: Optional[float] = None
-    punch: Optional[Punch] = None
 
-    def __post_init__(self) -> None:
-        face = enum_name(self.face, "face", _core.Face)
-        canonical = _FACES.get(face.lower())
-        if canonical is None:
-            raise ValueError(
-                f'invalid face = {self.face!r}: must be one of "sliding" (or "A"), '
-                f'"clamped" ("B"), "free" ("C")'
-            )
-        object.__setattr__(self, "face", canonical)
-        for name in _REAL_FIELDS:
-            object.__setattr__(self, name, as_real(getattr(self, name), name))
-        for name in ("force", "center"):
-            value = getattr(self, name)
-            if value is not None:
-                object.__setattr__(self, name, as_real(value, name))
-        if self.punch is not None and not isinstance(self.punch, Punch):
-            raise TypeError(
-                f"punch must be a wedgecontact.Punch or None, got {type(self.punch).__name__}"
-            )
-        object.__setattr__(self, "_native_scene", self._build_native())
-
-    def _build_native(self) -> Any:
-        return _core.Scene.from_dict(self._rust_form())
-
-    def _rust_form(self) -> Dict[str, Any]:
-        """The Rust crate's serde form (``load`` tagged by its kind) as Python objects."""
-        d = self.to_dict()
-        for name in _LOAD_FIELDS:
-            del d[name]
-        if self.force is None and self.center is not None:
-            raise ValueError(
-                "invalid center: it is the point of application of a given force; pass force too"
-            )
-        if self.force is None:
-            d["load"] = {"displacement": {"delta": self.delta, "gamma": self.gamma}}
-        else:
-            d["load"] = {"force": {"force": self.force, "center": self.center}}
-        return d
+    kind: ClassVar[str] = "dimensionless"
+    units: ClassVar[str] = "dimensionless"
 
     @property
-    def problem(self) -> str:
-        """The paper's letter: "A", "B" or "C"."""
-        return {"sliding": "A", "clamped": "B", "free": "C"}[self.face]
-
-    @property
-    def force_control(self) -> bool:
-        """True when the force is given (``delta`` is then an unknown)."""
-        return self.force is not None
+    def punch(self) -> Optional[Punch]:
+        """The punch's shape (:class:`Punch`), or None for the paraboloid."""
+        return _punch(self)
 
     def wedge(self) -> Wedge:
         """The elastic wedge of this scene (``alpha, nu, face``)."""
         return Wedge(self.alpha, self.nu, self.face)
 
-    kind: ClassVar[str] = "dimensionless"
-    units: ClassVar[str] = "dimensionless"
-
-    def solve(
-        self,
-        tol: float = 1e-4,
-        h: Optional[float] = None,
-        method: MethodArg = "auto",
-        max_iter: Optional[int] = None,
-        kernel_tol: Optional[float] = None,
-        domain: DomainArg = "auto",
-    ) -> "Solution":
+    def solve(self, **options: Any) -> "Solution":
         """Solve (see :func:`wedgecontact.solve`)."""
-        opts = _check_solve_options(tol, h, method, max_iter, kernel_tol, domain)
-        native = object.__getattribute__(self, "_native_scene")
         try:
-            raw = _core.solve(native, *opts)
+            raw = _core.solve(self, **options)
         except ToleranceError as e:
-            if isinstance(e.best, Solution) and e.best.scene is None:
-                e.best.scene = self
+            if isinstance(e.best, _core.Solution) and not isinstance(e.best, Solution):
+                e.best = Solution(e.best, self)
             raise
         return Solution(raw, self)
 
-    def _solve_curve(self, scenes: List[Any], warm: bool, **solve_kwargs: Any) -> List[Any]:
+    def _solve_curve(self, scenes: List[Any], warm: bool, **options: Any) -> List[Any]:
         """Solve ``scenes`` (copies of this scene at other loads) in order, each
         warm-started from the previous when ``warm`` (for :func:`wedgecontact.curve`)."""
-        opts = _check_solve_options(**solve_kwargs)
-        natives = [object.__getattribute__(s, "_native_scene") for s in scenes]
-        raws, err = _core.curve(natives, warm, *opts)
+        raws, err = _core.curve(scenes, warm, **options)
         if err is not None:
             best = getattr(err, "best", None)
-            if isinstance(err, ToleranceError) and isinstance(best, Solution):
-                best.scene = scenes[len(raws)]
+            if isinstance(err, ToleranceError) and isinstance(best, _core.Solution):
+                err.best = Solution(best, scenes[len(raws)])
             raise err
         return [Solution(raw, s) for raw, s in zip(raws, scenes)]
 
@@ -192,70 +118,15 @@ class Scene:
             return self.replace(delta=delta, force=None, center=None)
         return self.replace(force=force)
 
-    def replace(self, **changes: Any) -> "Scene":
-        """A copy with some fields changed (validated again)."""
-        return dataclasses.replace(self, **changes)
-
     def _fit_coating(
-        self, deltas: Any, forces: Any, fit: List[str], weights: Any, tol: float, h: Any
+        self, deltas: Any, forces: Any, fit: Optional[List[str]], weights: Any, tol: Any, h: Any
     ) -> Tuple[Dict[str, Any], Dict[str, Any], "Scene"]:
         """The Rust fit on this scene: (raw result, its dimensionless part, fitted scene)."""
-        native = object.__getattribute__(self, "_native_scene")
-        raw = _core.fit_coating(native, deltas, forces, fit, weights, tol, h)
-        return raw, raw, self.replace(compliance=raw["compliance"], beta=raw["beta"])
-
-    def to_dict(self) -> Dict[str, Any]:
-        """The fields as a dict (``lam = inf`` stays a float; the punch as
-        :meth:`Punch.to_dict`, left out when None)."""
-        d = {f.name: getattr(self, f.name) for f in dataclasses.fields(self)}
-        if self.punch is None:
-            del d["punch"]
-        else:
-            d["punch"] = self.punch.to_dict()
-        return d
-
-    def to_json(self) -> str:
-        """The Rust crate's serde JSON (``{"face": ..., "load": {"displacement":
-        {"delta": ..., "gamma": ...}}}``; ``lam = inf`` as ``"inf"``)."""
-        return str(object.__getattribute__(self, "_native_scene").to_rust_json())
-
-    @classmethod
-    def from_json(cls, s: str) -> "Scene":
-        """Inverse of :meth:`to_json` (missing fields take their defaults).
-
-        Also reads the flat form of :meth:`to_dict` (``delta``, ``gamma``,
-        ``force``, ``center`` at the top level).
-        """
-        try:
-            d = json.loads(s)
-        except (TypeError, json.JSONDecodeError) as exc:
-            raise ValueError(f"invalid scene JSON: {exc}") from None
-        if not isinstance(d, dict):
-            raise ValueError("invalid scene JSON: expected an object")
-        d = dict(d)
-        load = d.pop("load", None)
-        if isinstance(load, dict) and len(load) == 1:
-            kind, values = next(iter(load.items()))
-            if kind == "displacement" and isinstance(values, dict):
-                d.update(delta=values.get("delta", 0.0), gamma=values.get("gamma", 0.0))
-            elif kind == "force" and isinstance(values, dict):
-                d.update(force=values.get("force"), center=values.get("center"))
-            else:
-                raise ValueError(f"invalid scene JSON: unknown load {kind!r}")
-        elif load is not None:
-            raise ValueError("invalid scene JSON: load must be an object with one key")
-        if "lam" in d:
-            d["lam"] = serde_inf(d["lam"])
-        names = {f.name for f in dataclasses.fields(cls)}
-        unknown = sorted(set(d) - names)
-        if unknown:
-            raise ValueError(f"invalid scene JSON: unknown field(s) {', '.join(unknown)}")
-        if d.get("punch") is not None:
-            d["punch"] = Punch.from_dict(d["punch"])
-        return cls(**d)
+        raw = _core.fit_coating(self, deltas, forces, fit, weights, tol, h)
+        return raw, raw, Scene.from_json(raw.pop("scene_json"))
 
 
-class Solution:
+class Solution(_core.Solution):
     """A converged contact solution (from :func:`solve`): the fields of the Rust
     ``Solution`` (its serde form), with numpy arrays; a field Rust adds later
     appears here as it comes.
@@ -316,27 +187,18 @@ class Solution:
     timings: Dict[str, float]
     no_contact: bool
 
+    scene: Optional[Scene]
+
     def __init__(self, raw: Any, scene: Optional[Scene] = None) -> None:
-        self._raw = raw
-        self.scene: Optional[Scene] = scene
-        d = raw.to_dict()
-        #: The field names, in the Rust order (the serde form's keys).
-        self.fields: Tuple[str, ...] = tuple(d)
-        shape = (len(d["y"]), len(d["x"]))
-        for name, value in d.items():
-            setattr(self, name, _from_serde(name, value, shape))
+        # The fields are Rust's (``_core.Solution``, a copy of ``raw``).
+        self.scene = scene
 
     def pressure_at(self, x: ArrayLike, y: ArrayLike) -> FloatOrArray:
         """Pressure at ``(x, y)``: exact at nodes, bilinear between, 0 outside the rectangle.
 
         numpy broadcasting; scalars give a float.
         """
-        return broadcast_call(self._raw.pressure_at, (("x", x), ("y", y)))
-
-    @property
-    def contact_size(self) -> tuple:
-        """Semi-axes ``(along x, along y)`` of the contact set (resolution ``h/2``)."""
-        return tuple(_core.contact_size(self._raw))
+        return broadcast_call(self._pressure_at, (("x", x), ("y", y)))
 
     def to_dict(self, arrays: bool = True) -> Dict[str, Any]:
         """Plain JSON-safe data (NaN as None); arrays as nested lists when ``arrays``."""
@@ -360,72 +222,15 @@ class Solution:
         )
 
 
-def _from_serde(name: str, value: Any, shape: Tuple[int, int]) -> Any:
-    """A field of the Rust ``Solution``'s serde form as the Python attribute:
-    read-only numpy arrays (``pressure`` and ``contact`` as 2-D grids), the
-    rectangle as ``(x_lo, x_hi, y_lo, y_hi)``, tuples for pairs."""
-    if name in ("x", "y", "residuals", "pressure"):
-        arr = np.asarray(value, dtype=np.float64)
-    elif name == "contact":
-        arr = np.asarray(value, dtype=np.bool_)
-    elif name == "rectangle":
-        return (value["x_lo"], value["x_hi"], -value["y_half"], value["y_half"])
-    elif name == "levels":
-        return [tuple(level) for level in value]
-    elif name == "attempts":
-        return [Attempt.from_serde(a) for a in value]
-    else:
-        return value
-    if name in ("pressure", "contact"):
-        arr = arr.reshape(shape)
-    arr.flags.writeable = False
-    return arr
-
-
-def _check_options(tol: Any, h: Any, method: Any, domain: Any = "auto") -> tuple:
-    tol = as_real(tol, "tol")
-    if h is not None:
-        h = as_real(h, "h")
-    method = enum_name(method, "method", _core.Method)
-    domain = enum_name(domain, "domain", _core.Domain)
-    return tol, h, method, domain
-
-
-def _check_solve_options(
-    tol: Any = 1e-4,
-    h: Any = None,
-    method: Any = "auto",
-    max_iter: Any = None,
-    kernel_tol: Any = None,
-    domain: Any = "auto",
-) -> tuple:
-    """The options of :func:`solve`, checked, in ``_core.solve``'s order."""
-    tol, h, method, domain = _check_options(tol, h, method, domain)
-    if max_iter is not None and (isinstance(max_iter, bool) or not isinstance(max_iter, int)):
-        raise TypeError(f"max_iter must be an int, got {type(max_iter).__name__}")
-    if max_iter is not None and max_iter < 1:
-        raise ValueError(f"invalid max_iter = {max_iter}: must be >= 1")
-    if kernel_tol is not None:
-        kernel_tol = as_real(kernel_tol, "kernel_tol")
-    return tol, h, method, max_iter, kernel_tol, domain
-
-
-def solve(
-    scene: SceneLike,
-    tol: float = 1e-4,
-    h: Optional[float] = None,
-    method: MethodArg = "auto",
-    max_iter: Optional[int] = None,
-    kernel_tol: Optional[float] = None,
-    domain: DomainArg = "auto",
-) -> Any:
+def solve(scene: SceneLike, **options: Any) -> Any:
     """Solve the contact problem of ``scene``: a :class:`Scene` gives a
     :class:`Solution`, a :class:`PhysicalScene` a :class:`PhysicalSolution`.
 
-    Parameters
-    ----------
+    Options (keywords; :class:`SolveOptions` holds them and their Rust defaults)
+    ----------------------------------------------------------------------------
     tol : float in (0, 1)
-        Target relative error of ``P`` when ``h`` is chosen automatically:
+        Target relative error of ``P`` when ``h`` is chosen automatically
+        (default ``SolveOptions().tol``):
         grids are refined (at least three) until the error estimate is below
         ``tol``. It also sets the kernel tolerance (``tol / 100``) and the
         iteration's residual tolerance (``min(1e-10, tol / 1000)``).
@@ -466,20 +271,12 @@ def solve(
         raise TypeError(
             f"scene must be a wedgecontact.Scene or PhysicalScene, got {type(scene).__name__}"
         )
-    return scene.solve(
-        tol=tol, h=h, method=method, max_iter=max_iter, kernel_tol=kernel_tol, domain=domain
-    )
+    return scene.solve(**options)
 
 
-def table1(
-    tol: float = 1e-4,
-    h: Optional[float] = None,
-    method: MethodArg = "auto",
-    domain: DomainArg = "auto",
-) -> List[Dict[str, Any]]:
-    """Table 1 of the paper, computed: one dict per row (problem, compliance,
+def table1(**options: Any) -> List[Dict[str, Any]]:
+    """Table 1 of the paper, computed: one dict per row (options as for :func:`solve`) (problem, compliance,
     x, q, paper_q, force, paper_force, q_rel, force_rel, h, error_estimate,
     method, iterations, timings, error). ``q`` and ``force`` are times 1e3 like
     the paper; a row whose computation failed has ``q = None`` and ``error`` set."""
-    tol, h, method, domain = _check_options(tol, h, method, domain)
-    return list(_core.table1(tol, h, method, domain))
+    return list(_core.table1(**options))

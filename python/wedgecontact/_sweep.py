@@ -134,7 +134,7 @@ def sweep(
     ``ProcessPoolExecutor()`` or ``dask.distributed.Client(...).get_executor()``.
     Only JSON strings and dicts cross to the workers, which need wedgecontact
     installed. ``progress``: a tqdm bar on stderr when tqdm is installed.
-    ``solve_kwargs`` go to :func:`wedgecontact.solve` (``tol, h, method, max_iter, domain``);
+    ``solve_kwargs`` go to :func:`wedgecontact.solve` (the fields of :class:`SolveOptions`);
     a scene whose contact reaches the "fixed" rectangle is a row with ``error`` set (DomainError).
     A failing scene gives a row with ``error`` set; the sweep goes on.
     """

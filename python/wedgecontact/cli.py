@@ -70,7 +70,9 @@ def _clean(v: Any) -> Any:
 def _table1(args: argparse.Namespace) -> int:
     from ._solver import table1
 
-    rows = table1(tol=args.tol, h=args.h, method=args.method, domain=args.domain)
+    from ._cli_solve import solve_options
+
+    rows = table1(**solve_options(args))
     failed = [r for r in rows if r.get("error")]
     if getattr(args, "plot", None):
         from ._plot import plot_table1
@@ -139,18 +141,10 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
     sub = parser.add_subparsers(dest="command", required=True)
     p = sub.add_parser("table1", help="compute Table 1 of the paper and compare")
     p.add_argument("--json", action="store_true", help="print the rows as JSON")
-    p.add_argument(
-        "--tol", type=float, default=1e-4, help="target relative error of P (default 1e-4)"
-    )
-    p.add_argument("--h", type=float, default=None, help="fixed node spacing instead of --tol")
-    p.add_argument("--method", default="auto", choices=["auto", "picard", "newton"])
     p.add_argument("--plot", metavar="PNG", help="also draw ours vs the paper (needs matplotlib)")
-    p.add_argument(
-        "--domain",
-        default="auto",
-        choices=["auto", "fixed"],
-        help="rectangle: chosen from the scene (auto) or the paper's S (fixed)",
-    )
+    from ._cli_solve import add_solve_options
+
+    add_solve_options(p)
     p.set_defaults(func=_table1)
     p = sub.add_parser("kernel", help="print a few K_{i nu} and K_* values")
     p.set_defaults(func=_kernel)

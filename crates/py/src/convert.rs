@@ -36,9 +36,3 @@ pub fn same_len(lens: &[(&str, usize)]) -> PyResult<()> {
 pub fn to_py<'py, T: serde::Serialize>(py: Python<'py>, value: &T) -> PyResult<Bound<'py, PyAny>> {
     pythonize::pythonize(py, value).map_err(PyErr::from)
 }
-
-/// A Rust value from Python objects in its serde form, or a ValueError
-/// `invalid {what}: ...` naming the bad or unknown field.
-pub fn from_py<T: serde::de::DeserializeOwned>(obj: &Bound<'_, PyAny>, what: &str) -> PyResult<T> {
-    pythonize::depythonize(obj).map_err(|e| PyValueError::new_err(format!("invalid {what}: {e}")))
-}

@@ -80,6 +80,14 @@ impl From<PyDomain> for Domain {
 
 #[pymethods]
 impl PyFace {
+    /// Every serde name.
+    #[classattr]
+    fn names() -> Vec<String> {
+        [PyFace::Sliding, PyFace::Clamped, PyFace::Free]
+            .map(|f| f.value())
+            .to_vec()
+    }
+
     /// The serde name: `"sliding"`, `"clamped"` or `"free"`.
     #[getter]
     fn value(&self) -> String {
@@ -92,6 +100,15 @@ impl PyFace {
 
 #[pymethods]
 impl PyMethod {
+    /// Every name (the CLI's `--method` choices), from the Rust enum's serde names.
+    #[classattr]
+    fn names() -> Vec<&'static str> {
+        crate::schema::variants_of::<Method>()
+            .into_iter()
+            .map(|(n, _)| n)
+            .collect()
+    }
+
     /// The serde name: `"auto"`, `"picard"` or `"newton"`.
     #[getter]
     fn value(&self) -> &'static str {
@@ -108,6 +125,14 @@ impl PyMethod {
 
 #[pymethods]
 impl PyDomain {
+    /// Every name (the CLI's `--domain` choices).
+    #[classattr]
+    fn names() -> Vec<&'static str> {
+        [PyDomain::Auto, PyDomain::Fixed]
+            .map(|d| d.value())
+            .to_vec()
+    }
+
     /// The name: `"auto"` or `"fixed"`.
     #[getter]
     fn value(&self) -> &'static str {

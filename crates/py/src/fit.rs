@@ -10,6 +10,7 @@ use wedgecontact_solver::fit::{
 };
 
 use crate::convert::{slice, to_numpy};
+use crate::errors::identifiability_err;
 use crate::solver::{run_cancellable, solver_err, PyScene};
 use crate::units::PyPhysicalScene;
 
@@ -22,32 +23,27 @@ fn fit_err(py: Python<'_>, e: FitError) -> PyErr {
         FitError::NotIdentifiable {
             ref reason,
             ref hint,
-        } => {
-            let build = || -> PyResult<PyErr> {
-                let cls = py
-                    .import("wedgecontact._errors")?
-                    .getattr("IdentifiabilityError")?;
-                let value = cls.call1((e.to_string(), reason.clone(), hint.clone()))?;
-                Ok(PyErr::from_value(value))
-            };
-            build().unwrap_or_else(|_| PyValueError::new_err(e.to_string()))
-        }
+        } => identifiability_err(py, e.to_string(), reason.clone(), hint.clone()),
         FitError::Solver(s) => solver_err(py, s),
     }
 }
 
 fn options(
     py: Python<'_>,
-    fit: Vec<String>,
+    fit: Option<Vec<String>>,
     weights: Option<PyReadonlyArray1<'_, f64>>,
-    tol: f64,
+    tol: Option<f64>,
     h: Option<f64>,
 ) -> PyResult<FitOptions> {
-    let params = fit
-        .iter()
-        .map(|s| s.parse::<Param>())
-        .collect::<Result<Vec<Param>, FitError>>()
-        .map_err(|e| fit_err(py, e))?;
+    let defaults = FitOptions::default();
+    let params = match fit {
+        None => defaults.params.clone(),
+        Some(names) => names
+            .iter()
+            .map(|s| s.parse::<Param>())
+            .collect::<Result<Vec<Param>, FitError>>()
+            .map_err(|e| fit_err(py, e))?,
+    };
     let weights = match weights {
         Some(w) => Some(slice(&w, "weights")?.to_vec()),
         None => None,
@@ -55,9 +51,9 @@ fn options(
     Ok(FitOptions {
         params,
         weights,
-        tol,
+        tol: tol.unwrap_or(defaults.tol),
         h,
-        ..Default::default()
+        ..defaults
     })
 }
 
@@ -90,9 +86,9 @@ fn run_fit<'py, S, R>(
     scene: S,
     deltas: PyReadonlyArray1<'py, f64>,
     forces: PyReadonlyArray1<'py, f64>,
-    fit: Vec<String>,
+    fit: Option<Vec<String>>,
     weights: Option<PyReadonlyArray1<'py, f64>>,
-    tol: f64,
+    tol: Option<f64>,
     h: Option<f64>,
     run: FitFn<S, R>,
 ) -> PyResult<R>
@@ -125,9 +121,9 @@ pub fn py_fit_coating<'py>(
     scene: &PyScene,
     deltas: PyReadonlyArray1<'py, f64>,
     forces: PyReadonlyArray1<'py, f64>,
-    fit: Vec<String>,
+    fit: Option<Vec<String>>,
     weights: Option<PyReadonlyArray1<'py, f64>>,
-    tol: f64,
+    tol: Option<f64>,
     h: Option<f64>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let scene = scene.inner.clone();
@@ -144,9 +140,9 @@ pub fn py_fit_coating_physical<'py>(
     scene: &PyPhysicalScene,
     deltas: PyReadonlyArray1<'py, f64>,
     forces: PyReadonlyArray1<'py, f64>,
-    fit: Vec<String>,
+    fit: Option<Vec<String>>,
     weights: Option<PyReadonlyArray1<'py, f64>>,
-    tol: f64,
+    tol: Option<f64>,
     h: Option<f64>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let scene = scene.inner.clone();
@@ -175,6 +171,13 @@ pub fn py_fit_coating_physical<'py>(
 
 /// Add this module's names to `_core`.
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    // The defaults of the options Python passes (the CLI's `--tol` of `fit`).
+    let defaults = FitOptions::default();
+    let d = PyDict::new(m.py());
+    d.set_item("tol", defaults.tol)?;
+    d.set_item("max_iter", defaults.max_iter)?;
+    d.set_item("params", crate::convert::to_py(m.py(), &defaults.params)?)?;
+    m.add("FIT_OPTIONS", d)?;
     m.add_function(wrap_pyfunction!(py_fit_coating, m)?)?;
     m.add_function(wrap_pyfunction!(py_fit_coating_physical, m)?)?;
     Ok(())

@@ -6,15 +6,25 @@ use std::sync::mpsc::{channel, RecvTimeoutError};
 use std::sync::Arc;
 use std::time::Duration;
 
-use numpy::{PyArray1, PyReadonlyArray1};
-use pyo3::exceptions::{PyKeyboardInterrupt, PyRuntimeError, PyValueError};
+use numpy::{PyArray1, PyArrayMethods, PyReadonlyArray1, ToPyArray};
+use pyo3::exceptions::{
+    PyAttributeError, PyKeyboardInterrupt, PyRuntimeError, PyTypeError, PyValueError,
+};
 use pyo3::prelude::*;
-use pyo3::types::{PyDict, PyList};
-use wedgecontact_solver::{curve, solve, table1, Par, Scene, Solution, SolveOptions, SolverError};
+use pyo3::sync::PyOnceLock;
+use pyo3::types::{PyDict, PyList, PyType};
+use serde::{Deserialize, Serialize};
+use wedgecontact_solver::{
+    curve, solve, table1, Domain, Load, Method, Par, Profile, Scene, Solution, SolveOptions,
+    SolverError,
+};
 
-use crate::convert::{from_py, same_len, slice, to_numpy, to_py};
+use crate::convert::{same_len, slice, to_numpy, to_py};
 use crate::enums::{domain_arg, method_arg};
-use crate::errors::{convergence_err, domain_err, kernel_err, no_panic, panic_err, tolerance_err};
+use crate::errors::{
+    attempts, convergence_err, domain_err, kernel_err, no_panic, panic_err, tolerance_err,
+};
+use crate::schema::{fields_of, from_form, to_form, unexpected, variants_of};
 
 /// How often the calling thread wakes to check for Ctrl-C while a solve runs.
 const POLL: Duration = Duration::from_millis(50);
@@ -38,7 +48,7 @@ pub fn solver_err(py: Python<'_>, e: SolverError) -> PyErr {
             iterations,
             residual,
             hint.clone(),
-            to_py(py, attempts).map_or_else(|_| py.None(), Bound::unbind),
+            attempts,
         ),
         SolverError::Interrupted => PyKeyboardInterrupt::new_err("solve interrupted"),
         SolverError::TooLarge { .. } => PyValueError::new_err(format!(
@@ -54,19 +64,9 @@ pub fn solver_err(py: Python<'_>, e: SolverError) -> PyErr {
                 "use `best` (estimated error {:.2e}) or a tol above that estimate ({reason})",
                 best.error_estimate
             );
-            // `best` as the typed Python `Solution` (its scene is set by the caller).
-            let wrap = || -> PyResult<Py<PyAny>> {
-                let raw = Py::new(
-                    py,
-                    PySolution {
-                        inner: (**best).clone(),
-                    },
-                )?;
-                let cls = py.import("wedgecontact._solver")?.getattr("Solution")?;
-                Ok(cls.call1((raw,))?.unbind())
-            };
-            match wrap() {
-                Ok(obj) => tolerance_err(py, message, tol, obj, hint),
+            // `best` as a `_core.Solution` (the Python layer adds its scene).
+            match Py::new(py, PySolution::new((**best).clone())) {
+                Ok(obj) => tolerance_err(py, message, tol, obj.into_any(), hint),
                 Err(err) => err,
             }
         }
@@ -125,31 +125,311 @@ where
     }
 }
 
-fn options(
-    tol: f64,
-    h: Option<f64>,
-    method: Option<&Bound<'_, PyAny>>,
-    max_iter: Option<usize>,
-    kernel_tol: Option<f64>,
-    domain: Option<&Bound<'_, PyAny>>,
-) -> PyResult<SolveOptions> {
-    let defaults = SolveOptions::default();
-    Ok(SolveOptions {
-        tol,
-        kernel_tol,
-        h,
-        method: method.map_or(Ok(defaults.method), method_arg)?,
-        max_iter: max_iter.unwrap_or(defaults.max_iter),
-        par: Par::Rayon,
-        domain: domain.map_or(Ok(defaults.domain), domain_arg)?,
-        cancel: None,
-        cache: crate::cache::DEFAULT.clone(),
-        ..defaults
-    })
+/// The options of one solve from Python, in their serde form: the fields a
+/// caller sets (`tol, h, method, max_iter, kernel_tol, domain`), each with
+/// its default from [`SolveOptions::default`].
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct SolveArgs {
+    /// Target relative error of `P` (see [`SolveOptions::tol`]).
+    pub tol: f64,
+    /// Fixed node spacing, or `None` to refine.
+    pub h: Option<f64>,
+    /// The iteration.
+    pub method: Method,
+    /// Iteration budget of one method run.
+    pub max_iter: usize,
+    /// Tolerance of `K_*`, or `None` for the budget's.
+    pub kernel_tol: Option<f64>,
+    /// `"auto"` or `"fixed"` (see [`Domain`]).
+    pub domain: String,
 }
 
-/// A validated contact scene (native part of `wedgecontact.Scene`).
-#[pyclass(name = "Scene", module = "wedgecontact._core", frozen)]
+impl Default for SolveArgs {
+    fn default() -> Self {
+        let d = SolveOptions::default();
+        SolveArgs {
+            tol: d.tol,
+            h: d.h,
+            method: d.method,
+            max_iter: d.max_iter,
+            kernel_tol: d.kernel_tol,
+            domain: "auto".into(),
+        }
+    }
+}
+
+impl SolveArgs {
+    /// From keyword arguments (unknown ones refused, enums as names or values).
+    pub fn from_kwargs(kwargs: Option<&Bound<'_, PyDict>>) -> PyResult<Self> {
+        let py_dict = match kwargs {
+            Some(k) => k.copy()?,
+            None => return Ok(SolveArgs::default()),
+        };
+        // The enums take their pyclass or a name, with errors naming the valid values.
+        let defaults = SolveArgs::default();
+        let mut method = defaults.method;
+        let mut domain = Domain::Auto;
+        if let Some(m) = py_dict.get_item("method")? {
+            method = method_arg(&m)?;
+            py_dict.del_item("method")?;
+        }
+        if let Some(d) = py_dict.get_item("domain")? {
+            domain = domain_arg(&d)?;
+            py_dict.del_item("domain")?;
+        }
+        for key in ["max_iter", "h", "kernel_tol"] {
+            if let Some(v) = py_dict.get_item(key)? {
+                if v.is_none() {
+                    py_dict.del_item(key)?;
+                } else if key == "max_iter" && v.is_instance_of::<pyo3::types::PyBool>() {
+                    return Err(PyTypeError::new_err("max_iter must be an int, got bool"));
+                }
+            }
+        }
+        if let Some(v) = py_dict.get_item("max_iter")? {
+            if let Ok(n) = v.extract::<i64>() {
+                if n < 1 {
+                    return Err(PyValueError::new_err(format!(
+                        "invalid max_iter = {n}: must be >= 1"
+                    )));
+                }
+            }
+        }
+        let mut args: SolveArgs = from_form(py_dict.as_any(), "solve options")?;
+        args.method = method;
+        args.domain = domain_name(domain).into();
+        Ok(args)
+    }
+
+    /// The solver's options (the process's kernel cache, all threads).
+    pub fn options(&self) -> PyResult<SolveOptions> {
+        Ok(SolveOptions {
+            tol: self.tol,
+            kernel_tol: self.kernel_tol,
+            h: self.h,
+            method: self.method,
+            max_iter: self.max_iter,
+            par: Par::Rayon,
+            domain: self
+                .domain
+                .parse::<Domain>()
+                .map_err(|e| PyValueError::new_err(e.to_string()))?,
+            cancel: None,
+            cache: crate::cache::DEFAULT.clone(),
+            ..SolveOptions::default()
+        })
+    }
+}
+
+fn domain_name(d: Domain) -> &'static str {
+    match d {
+        Domain::Auto => "auto",
+        Domain::Fixed => "fixed",
+        // Not reachable from Python (`domain_arg` reads names only).
+        Domain::Given(_) => "given",
+    }
+}
+
+/// The options of a solve (`tol, h, method, max_iter, kernel_tol, domain`)
+/// with the Rust defaults: `SolveOptions().tol` is the default tolerance.
+#[pyclass(name = "SolveOptions", module = "wedgecontact._core", frozen)]
+pub struct PySolveOptions {
+    inner: SolveArgs,
+}
+
+#[pymethods]
+impl PySolveOptions {
+    #[new]
+    #[pyo3(signature = (**kwargs))]
+    fn new(kwargs: Option<&Bound<'_, PyDict>>) -> PyResult<Self> {
+        Ok(PySolveOptions {
+            inner: SolveArgs::from_kwargs(kwargs)?,
+        })
+    }
+
+    /// The option names, in the Rust order.
+    #[classattr]
+    fn fields() -> Vec<&'static str> {
+        fields_of::<SolveArgs>()
+    }
+
+    fn __getattr__<'py>(&self, py: Python<'py>, name: &str) -> PyResult<Bound<'py, PyAny>> {
+        to_form(py, &self.inner)?
+            .get_item(name)?
+            .ok_or_else(|| no_attr("SolveOptions", name))
+    }
+
+    /// The options as a dict (the serde form).
+    fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        to_form(py, &self.inner)
+    }
+
+    fn __repr__(&self) -> String {
+        format!("{:?}", self.inner)
+    }
+}
+
+fn no_attr(class: &str, name: &str) -> PyErr {
+    PyAttributeError::new_err(format!("'{class}' object has no attribute '{name}'"))
+}
+
+/// The flat Python form of a scene: `Scene`'s serde fields with the fields
+/// of `load`'s variants (`delta, gamma` or `force, center`) in its place.
+struct Flat {
+    /// Top-level serde fields.
+    top: Vec<&'static str>,
+    /// The tagged field (`load`) and its variants with their fields.
+    load: &'static str,
+    variants: Vec<(&'static str, Vec<&'static str>)>,
+}
+
+impl Flat {
+    fn get() -> &'static Flat {
+        static FLAT: std::sync::OnceLock<Flat> = std::sync::OnceLock::new();
+        FLAT.get_or_init(|| {
+            let top = fields_of::<Scene>();
+            let variants = variants_of::<Load>();
+            let load = top.iter().copied().find(|f| *f == "load").unwrap_or("load");
+            Flat {
+                top,
+                load,
+                variants,
+            }
+        })
+    }
+
+    /// Every name of the flat form, in order.
+    fn names(&self) -> Vec<&'static str> {
+        let mut out = Vec::new();
+        for f in &self.top {
+            if *f == self.load {
+                for (_, fs) in &self.variants {
+                    for x in fs {
+                        if !out.contains(x) {
+                            out.push(*x);
+                        }
+                    }
+                }
+            } else {
+                out.push(f);
+            }
+        }
+        out
+    }
+
+    /// The flat form of `scene`: the fields of the load's other variants are None.
+    fn of<'py>(&self, py: Python<'py>, scene: &Scene) -> PyResult<Bound<'py, PyDict>> {
+        let form = to_form(py, scene)?;
+        let out = PyDict::new(py);
+        for name in self.names() {
+            out.set_item(name, py.None())?;
+        }
+        for (k, v) in form.iter() {
+            let k: String = k.extract()?;
+            if k == self.load {
+                let load = v.cast_into::<PyDict>()?;
+                for (_, inner) in load.iter() {
+                    out.update(inner.cast_into::<PyDict>()?.as_mapping())?;
+                }
+            } else {
+                out.set_item(k, v)?;
+            }
+        }
+        Ok(out)
+    }
+
+    /// The Rust serde form from the flat keywords `kw` over the defaults:
+    /// the load is the last variant one of whose fields is given (not None),
+    /// else the default scene's. Dict values are refused unless `dicts`
+    /// (they come from a file; objects such as a `Punch` come from code).
+    fn form<'py>(
+        &self,
+        py: Python<'py>,
+        kw: Option<&Bound<'py, PyDict>>,
+        dicts: bool,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        let base = to_form(py, &Scene::default())?;
+        let default_load = base
+            .get_item(self.load)?
+            .ok_or_else(|| PyValueError::new_err("no default load"))?
+            .cast_into::<PyDict>()?;
+        base.del_item(self.load)?;
+        let names = self.names();
+        let given = PyDict::new(py);
+        if let Some(kw) = kw {
+            for (k, v) in kw.iter() {
+                let key: String = k.extract()?;
+                if !dicts && v.is_instance_of::<PyDict>() {
+                    return Err(PyTypeError::new_err(format!(
+                        "{key} must be a wedgecontact object (e.g. a Punch) or None, got dict"
+                    )));
+                }
+                if key == self.load {
+                    base.set_item(self.load, v)?;
+                } else if self.top.contains(&key.as_str()) {
+                    base.set_item(&key, v)?;
+                } else if names.contains(&key.as_str()) {
+                    given.set_item(&key, v)?;
+                } else {
+                    return Err(unexpected("Scene", &key, &names));
+                }
+            }
+        }
+        if base.contains(self.load)? {
+            return Ok(base);
+        }
+        let chosen = self.variants.iter().rev().find(|(_, fs)| {
+            fs.iter()
+                .any(|f| matches!(given.get_item(f), Ok(Some(v)) if !v.is_none()))
+        });
+        let load = PyDict::new(py);
+        let inner = PyDict::new(py);
+        let tag = match chosen {
+            Some((tag, _)) => *tag,
+            None => {
+                let (tag, _) = self.variants[0];
+                tag
+            }
+        };
+        if let Some(d) = default_load.get_item(tag)? {
+            inner.update(d.cast_into::<PyDict>()?.as_mapping())?;
+        }
+        let fields = &self
+            .variants
+            .iter()
+            .find(|(t, _)| *t == tag)
+            .map(|(_, f)| f.clone())
+            .unwrap_or_default();
+        for f in fields {
+            if let Some(v) = given.get_item(f)? {
+                if !v.is_none() {
+                    inner.set_item(f, v)?;
+                }
+            }
+        }
+        // A required field of the chosen variant left out: name what was given.
+        let probe = PyDict::new(py);
+        probe.set_item(tag, inner.copy()?)?;
+        if let Err(e) = from_form::<Load>(probe.as_any(), "load") {
+            let with = fields.iter().find(|f| inner.contains(f).unwrap_or(false));
+            let missing = fields.iter().find(|f| !inner.contains(f).unwrap_or(true));
+            if let (Some(w), Some(m)) = (with, missing) {
+                return Err(PyValueError::new_err(format!(
+                    "invalid {w}: it needs {m} (pass {m} too)"
+                )));
+            }
+            return Err(e);
+        }
+        load.set_item(tag, inner)?;
+        base.set_item(self.load, load)?;
+        Ok(base)
+    }
+}
+
+/// A validated contact scene (`wedgecontact.Scene` derives from it): built
+/// from keyword arguments through the serde form of `solver::Scene`.
+#[pyclass(name = "Scene", module = "wedgecontact._core", frozen, subclass)]
 pub struct PyScene {
     pub(crate) inner: Scene,
 }
@@ -162,51 +442,254 @@ impl PyScene {
             .map_err(|e| solver_err(py, e))?;
         Ok(PyScene { inner })
     }
+
+    /// An instance of `cls` (a subclass) holding `inner`.
+    pub(crate) fn of_class<'py>(
+        cls: &Bound<'py, PyAny>,
+        inner: Scene,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let py = cls.py();
+        let kw = PyDict::new(py);
+        kw.set_item("_form", PyScene { inner })?;
+        cls.call((), Some(&kw))
+    }
 }
 
 #[pymethods]
 impl PyScene {
-    /// From the Rust crate's serde form as Python objects (`{"face": ...,
-    /// "load": {"displacement": {...}}}`), validated.
-    #[staticmethod]
-    fn from_dict(py: Python<'_>, d: &Bound<'_, PyAny>) -> PyResult<Self> {
-        Self::validated(py, from_py(d, "scene")?)
+    /// A scene from keyword arguments (the flat form: `delta, gamma` or
+    /// `force, center` for the load); missing ones take `Scene::default`'s
+    /// values. `_form`: a scene to copy.
+    #[new]
+    #[pyo3(signature = (*, _form = None, **kwargs))]
+    fn new(
+        py: Python<'_>,
+        _form: Option<PyRef<'_, PyScene>>,
+        kwargs: Option<&Bound<'_, PyDict>>,
+    ) -> PyResult<Self> {
+        if let Some(s) = _form {
+            return Ok(PyScene {
+                inner: s.inner.clone(),
+            });
+        }
+        let form = Flat::get().form(py, kwargs, false)?;
+        Self::validated(py, from_form(form.as_any(), "scene")?)
     }
 
-    /// From the Rust crate's serde JSON, validated.
-    #[staticmethod]
-    fn from_json(py: Python<'_>, s: &str) -> PyResult<Self> {
-        let inner = serde_json::from_str(s)
-            .map_err(|e| PyValueError::new_err(format!("invalid scene JSON: {e}")))?;
-        Self::validated(py, inner)
+    /// The names of the flat form (constructor keywords and attributes).
+    #[classattr]
+    fn fields() -> Vec<&'static str> {
+        Flat::get().names()
     }
 
-    /// The Rust crate's JSON form of the scene (serde; `lam = inf` as `"inf"`).
-    fn to_rust_json(&self) -> PyResult<String> {
+    fn __getattr__<'py>(&self, py: Python<'py>, name: &str) -> PyResult<Bound<'py, PyAny>> {
+        Flat::get()
+            .of(py, &self.inner)?
+            .get_item(name)?
+            .ok_or_else(|| no_attr("Scene", name))
+    }
+
+    /// The paper's letter: "A", "B" or "C".
+    #[getter]
+    fn problem(&self) -> String {
+        self.inner.face.letter().to_string()
+    }
+
+    /// True when the force is given (`delta` is then an unknown).
+    #[getter]
+    fn force_control(&self) -> bool {
+        matches!(self.inner.load, Load::Force { .. })
+    }
+
+    /// The flat form as a dict (`lam = inf` a float; `punch` left out when None).
+    fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let d = Flat::get().of(py, &self.inner)?;
+        if self.inner.punch.is_none() {
+            d.del_item("punch")?;
+        }
+        Ok(d)
+    }
+
+    /// The Rust crate's serde JSON (`{"face": ..., "load": {"displacement":
+    /// {"delta": ..., "gamma": ...}}}`; `lam = inf` as `"inf"`).
+    fn to_json(&self) -> PyResult<String> {
         serde_json::to_string(&self.inner).map_err(|e| PyValueError::new_err(e.to_string()))
     }
 
-    fn __repr__(&self) -> String {
-        format!("{:?}", self.inner)
+    /// Inverse of `to_json` (missing fields take their defaults); also reads
+    /// the flat form of `to_dict`.
+    #[classmethod]
+    fn from_json<'py>(cls: &Bound<'py, PyType>, s: &str) -> PyResult<Bound<'py, PyAny>> {
+        let py = cls.py();
+        let v: serde_json::Value = serde_json::from_str(s)
+            .map_err(|e| PyValueError::new_err(format!("invalid scene JSON: {e}")))?;
+        if !v.is_object() {
+            return Err(PyValueError::new_err(
+                "invalid scene JSON: expected an object",
+            ));
+        }
+        let d = pythonize::pythonize(py, &v)?;
+        Self::from_dict(cls, &d)
+    }
+
+    /// From a dict: the Rust serde form (with `load`) or the flat form.
+    #[classmethod]
+    fn from_dict<'py>(
+        cls: &Bound<'py, PyType>,
+        d: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let py = cls.py();
+        let d = d
+            .cast::<PyDict>()
+            .map_err(|_| PyValueError::new_err("invalid scene: expected an object"))?;
+        let form = Flat::get().form(py, Some(d), true)?;
+        let inner = Self::validated(py, from_form(form.as_any(), "scene")?)?.inner;
+        PyScene::of_class(cls.as_any(), inner)
+    }
+
+    /// A copy with some fields changed (validated again).
+    #[pyo3(signature = (**changes))]
+    fn replace<'py>(
+        slf: &Bound<'py, Self>,
+        changes: Option<&Bound<'py, PyDict>>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let py = slf.py();
+        let d = Flat::get().of(py, &slf.get().inner)?;
+        // The load's unset fields stay unset: the changes pick the variant.
+        for name in Flat::get().names() {
+            if d.get_item(name)?.is_some_and(|v| v.is_none()) {
+                d.del_item(name)?;
+            }
+        }
+        if let Some(c) = changes {
+            d.update(c.as_mapping())?;
+        }
+        // Values read back from the form (a punch as its dict) are allowed.
+        let form = Flat::get().form(py, Some(&d), true)?;
+        if let Some(c) = changes {
+            for (k, v) in c.iter() {
+                if v.is_instance_of::<PyDict>() {
+                    return Err(PyTypeError::new_err(format!(
+                        "{k} must be a wedgecontact object (e.g. a Punch) or None, got dict"
+                    )));
+                }
+            }
+        }
+        let inner = Self::validated(py, from_form(form.as_any(), "scene")?)?.inner;
+        PyScene::of_class(slf.get_type().as_any(), inner)
+    }
+
+    fn __eq__(&self, other: &Bound<'_, PyAny>) -> bool {
+        other
+            .cast::<PyScene>()
+            .is_ok_and(|o| o.get().inner == self.inner)
+    }
+
+    fn __hash__(&self) -> PyResult<u64> {
+        use std::hash::{Hash, Hasher};
+        let mut h = std::collections::hash_map::DefaultHasher::new();
+        self.to_json()?.hash(&mut h);
+        Ok(h.finish())
+    }
+
+    fn __repr__(slf: &Bound<'_, Self>) -> PyResult<String> {
+        let d = slf.get().to_dict(slf.py())?;
+        let mut parts = Vec::new();
+        for (k, v) in d.iter() {
+            parts.push(format!("{}={}", k.str()?, v.repr()?));
+        }
+        Ok(format!("{}({})", slf.get_type().name()?, parts.join(", ")))
+    }
+
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<(Bound<'py, PyAny>, (String,))> {
+        Ok((
+            slf.get_type().getattr("from_json")?,
+            (slf.get().to_json()?,),
+        ))
     }
 }
 
-/// A converged solution (native part of `wedgecontact.Solution`).
-#[pyclass(name = "Solution", module = "wedgecontact._core", frozen)]
+/// A converged solution (`wedgecontact.Solution` derives from it): every
+/// serde field of `solver::Solution` as an attribute, the grids as read-only
+/// numpy arrays (`pressure[j, i]` at `(x[i], y[j])`), built once.
+#[pyclass(name = "Solution", module = "wedgecontact._core", frozen, subclass)]
 pub struct PySolution {
     pub(crate) inner: Solution,
+    attrs: PyOnceLock<Py<PyDict>>,
+}
+
+impl PySolution {
+    pub(crate) fn new(inner: Solution) -> Self {
+        PySolution {
+            inner,
+            attrs: PyOnceLock::new(),
+        }
+    }
+
+    fn attrs<'py>(&self, py: Python<'py>) -> PyResult<&Bound<'py, PyDict>> {
+        let d = self.attrs.get_or_try_init(py, || -> PyResult<Py<PyDict>> {
+            let s = &self.inner;
+            let d = to_form(py, s)?;
+            let (nx, ny) = (s.x.len(), s.y.len());
+            let frozen = |a: Bound<'py, PyAny>| -> PyResult<Bound<'py, PyAny>> {
+                a.getattr("flags")?.setattr("writeable", false)?;
+                Ok(a)
+            };
+            d.set_item("x", frozen(s.x.to_pyarray(py).into_any())?)?;
+            d.set_item("y", frozen(s.y.to_pyarray(py).into_any())?)?;
+            d.set_item("residuals", frozen(s.residuals.to_pyarray(py).into_any())?)?;
+            let p = s.pressure.to_pyarray(py).reshape([ny, nx])?;
+            d.set_item("pressure", frozen(p.into_any())?)?;
+            let c = s.contact.to_pyarray(py).reshape([ny, nx])?;
+            d.set_item("contact", frozen(c.into_any())?)?;
+            let r = s.rectangle;
+            d.set_item("rectangle", (r.x_lo, r.x_hi, -r.y_half, r.y_half))?;
+            d.set_item("levels", PyList::new(py, s.levels.iter().copied())?)?;
+            d.set_item("attempts", attempts(py, &s.attempts)?)?;
+            Ok(d.unbind())
+        })?;
+        Ok(d.bind(py))
+    }
 }
 
 #[pymethods]
 impl PySolution {
+    /// A copy of the native solution `raw` (for the Python class; `scene` is
+    /// kept by it).
+    #[new]
+    #[pyo3(signature = (raw, scene = None))]
+    fn py_new(raw: PyRef<'_, PySolution>, scene: Option<&Bound<'_, PyAny>>) -> Self {
+        let _ = scene;
+        PySolution::new(raw.inner.clone())
+    }
+
+    /// The field names, in the Rust order (the serde form's keys).
+    #[getter]
+    fn fields<'py>(&self, py: Python<'py>) -> PyResult<Vec<String>> {
+        self.attrs(py)?.keys().extract()
+    }
+
+    fn __getattr__<'py>(&self, py: Python<'py>, name: &str) -> PyResult<Bound<'py, PyAny>> {
+        self.attrs(py)?
+            .get_item(name)?
+            .ok_or_else(|| no_attr("Solution", name))
+    }
+
     /// Every field of the Rust `Solution` in its serde form (a dict).
-    fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+    fn to_serde<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
         to_py(py, &self.inner)
+    }
+
+    /// Semi-axes `(along x, along y)` of the contact set (resolution `h/2`).
+    #[getter]
+    fn contact_size(&self) -> (f64, f64) {
+        let [a, b] = wedgecontact_solver::units::contact_size(&self.inner);
+        (a, b)
     }
 
     /// Pressure at `(x[k], y[k])` over equal-length arrays (exact at nodes,
     /// bilinear between, 0 outside the rectangle).
-    fn pressure_at<'py>(
+    fn _pressure_at<'py>(
         &self,
         py: Python<'py>,
         x: PyReadonlyArray1<'py, f64>,
@@ -243,21 +726,16 @@ pub(crate) fn points<'py>(
     Ok(to_numpy(py, out))
 }
 
-/// Solve `scene`; releases the GIL, and Ctrl-C raises KeyboardInterrupt.
+/// Solve `scene` with the options given by keyword (`SolveOptions`);
+/// releases the GIL, and Ctrl-C raises KeyboardInterrupt.
 #[pyfunction(name = "solve")]
-#[pyo3(signature = (scene, tol = 1e-4, h = None, method = None, max_iter = None, kernel_tol = None, domain = None))]
-#[allow(clippy::too_many_arguments)]
+#[pyo3(signature = (scene, **options))]
 pub fn py_solve(
     py: Python<'_>,
     scene: &PyScene,
-    tol: f64,
-    h: Option<f64>,
-    method: Option<&Bound<'_, PyAny>>,
-    max_iter: Option<usize>,
-    kernel_tol: Option<f64>,
-    domain: Option<&Bound<'_, PyAny>>,
+    options: Option<&Bound<'_, PyDict>>,
 ) -> PyResult<PySolution> {
-    let opts = options(tol, h, method, max_iter, kernel_tol, domain)?;
+    let opts = SolveArgs::from_kwargs(options)?.options()?;
     let scene = scene.inner.clone();
     let result = run_cancellable(py, move |cancel| {
         let opts = SolveOptions {
@@ -267,7 +745,7 @@ pub fn py_solve(
         solve(&scene, &opts)
     })?;
     match result {
-        Ok(inner) => Ok(PySolution { inner }),
+        Ok(inner) => Ok(PySolution::new(inner)),
         Err(e) => Err(solver_err(py, e)),
     }
 }
@@ -276,20 +754,14 @@ pub fn py_solve(
 /// `warm` (`wedgecontact_solver::curve`): the solutions before the first
 /// failure, and that failure as an exception object (None when all solved).
 #[pyfunction(name = "curve")]
-#[pyo3(signature = (scenes, warm = true, tol = 1e-4, h = None, method = None, max_iter = None, kernel_tol = None, domain = None))]
-#[allow(clippy::too_many_arguments)]
+#[pyo3(signature = (scenes, warm = true, **options))]
 pub fn py_curve(
     py: Python<'_>,
     scenes: Vec<PyRef<'_, PyScene>>,
     warm: bool,
-    tol: f64,
-    h: Option<f64>,
-    method: Option<&Bound<'_, PyAny>>,
-    max_iter: Option<usize>,
-    kernel_tol: Option<f64>,
-    domain: Option<&Bound<'_, PyAny>>,
+    options: Option<&Bound<'_, PyDict>>,
 ) -> PyResult<(Vec<PySolution>, Py<PyAny>)> {
-    let opts = options(tol, h, method, max_iter, kernel_tol, domain)?;
+    let opts = SolveArgs::from_kwargs(options)?.options()?;
     let scenes: Vec<Scene> = scenes.iter().map(|s| s.inner.clone()).collect();
     let (sols, err) = run_cancellable(py, move |cancel| {
         let opts = SolveOptions {
@@ -307,23 +779,17 @@ pub fn py_curve(
         || py.None(),
         |e| solver_err(py, e).into_value(py).into_any(),
     );
-    Ok((
-        sols.into_iter().map(|inner| PySolution { inner }).collect(),
-        err,
-    ))
+    Ok((sols.into_iter().map(PySolution::new).collect(), err))
 }
 
 /// Table 1 of the paper: one dict per row, ours beside the paper's.
 #[pyfunction(name = "table1")]
-#[pyo3(signature = (tol = 1e-4, h = None, method = None, domain = None))]
+#[pyo3(signature = (**options))]
 pub fn py_table1<'py>(
     py: Python<'py>,
-    tol: f64,
-    h: Option<f64>,
-    method: Option<&Bound<'_, PyAny>>,
-    domain: Option<&Bound<'_, PyAny>>,
+    options: Option<&Bound<'_, PyDict>>,
 ) -> PyResult<Bound<'py, PyList>> {
-    let opts = options(tol, h, method, None, None, domain)?;
+    let opts = SolveArgs::from_kwargs(options)?.options()?;
     let rows = run_cancellable(py, move |cancel| {
         let opts = SolveOptions {
             cancel: Some(cancel),
@@ -370,4 +836,14 @@ pub fn py_table1<'py>(
         out.append(d)?;
     }
     Ok(out)
+}
+
+/// A punch shape's serde form (`{kind: {field: value}}`) checked by Rust's
+/// `Profile` (kinds, fields, ranges): its canonical dict, or ValueError
+/// (TypeError for a wrong type) naming the field.
+#[pyfunction(name = "punch_form")]
+pub fn py_punch_form<'py>(py: Python<'py>, d: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyDict>> {
+    let p: Profile = from_form(d, "punch")?;
+    p.validate().map_err(|e| solver_err(py, e))?;
+    to_form(py, &p)
 }

@@ -3,43 +3,170 @@
 //! and a solution in SI units. Conversions only.
 
 use numpy::{PyArray1, PyReadonlyArray1};
-use pyo3::exceptions::PyValueError;
+use pyo3::exceptions::{PyAttributeError, PyTypeError, PyValueError};
 use pyo3::prelude::*;
-use wedgecontact_solver::units::{contact_size, PhysicalScene, PhysicalSolution};
+use pyo3::types::{PyDict, PyType};
+use wedgecontact_solver::units::{PhysicalScene, PhysicalSolution};
 
-use crate::convert::{from_py, to_py};
+use crate::convert::to_py;
+use crate::schema::{fields_of, from_form, to_form, unexpected};
 use crate::solver::{points, solver_err, PyScene, PySolution};
 
-/// A validated scene in SI units (native part of `wedgecontact.PhysicalScene`).
-#[pyclass(name = "PhysicalScene", module = "wedgecontact._core", frozen)]
+/// A validated scene in SI units (`wedgecontact.PhysicalScene` derives from
+/// it): built from keyword arguments through the serde form of
+/// `solver::units::PhysicalScene`, which gives the keys, defaults and ranges.
+#[pyclass(
+    name = "PhysicalScene",
+    module = "wedgecontact._core",
+    frozen,
+    subclass
+)]
 pub struct PyPhysicalScene {
     pub(crate) inner: PhysicalScene,
 }
 
 #[pymethods]
 impl PyPhysicalScene {
-    /// From the serde form as Python objects (keys `G, nu, R1, R2, a, A,
-    /// beta, b, c, delta, P, gamma, H, face, alpha, punch`), validated;
-    /// ValueError names a bad key.
-    #[staticmethod]
-    fn from_dict(py: Python<'_>, d: &Bound<'_, PyAny>) -> PyResult<Self> {
-        Self::validated(py, from_py(d, "physical scene")?)
+    /// From keyword arguments (the serde keys: `G, a, b, c, R1, R2, ...`);
+    /// ValueError or TypeError names a bad key. `_form`: a scene to copy.
+    #[new]
+    #[pyo3(signature = (*, _form = None, **kwargs))]
+    fn new(
+        py: Python<'_>,
+        _form: Option<PyRef<'_, PyPhysicalScene>>,
+        kwargs: Option<&Bound<'_, PyDict>>,
+    ) -> PyResult<Self> {
+        if let Some(s) = _form {
+            return Ok(PyPhysicalScene {
+                inner: s.inner.clone(),
+            });
+        }
+        let d = match kwargs {
+            Some(k) => k.copy()?,
+            None => PyDict::new(py),
+        };
+        let names = fields_of::<PhysicalScene>();
+        for (k, v) in d.iter() {
+            let key: String = k.extract()?;
+            if !names.contains(&key.as_str()) {
+                return Err(unexpected("PhysicalScene", &key, &names));
+            }
+            if v.is_instance_of::<PyDict>() {
+                return Err(PyTypeError::new_err(format!(
+                    "{key} must be a wedgecontact object (e.g. a Punch) or None, got dict"
+                )));
+            }
+        }
+        Self::build(py, &d)
     }
 
-    /// From the serde JSON (infinite lengths as `"inf"`), validated.
-    #[staticmethod]
-    fn from_json(py: Python<'_>, s: &str) -> PyResult<Self> {
-        let inner = serde_json::from_str(s)
-            .map_err(|e| PyValueError::new_err(format!("invalid physical scene: {e}")))?;
-        Self::validated(py, inner)
+    /// The serde keys (constructor keywords and attributes).
+    #[classattr]
+    fn fields() -> Vec<&'static str> {
+        fields_of::<PhysicalScene>()
+    }
+
+    fn __getattr__<'py>(&self, py: Python<'py>, name: &str) -> PyResult<Bound<'py, PyAny>> {
+        self.to_dict(py)?.get_item(name)?.ok_or_else(|| {
+            PyAttributeError::new_err(format!("'PhysicalScene' object has no attribute '{name}'"))
+        })
+    }
+
+    /// The fields as a dict (None for an absent `delta, P, H, R1, R2, punch`;
+    /// infinite lengths as floats).
+    fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let form = to_form(py, &self.inner)?;
+        let out = PyDict::new(py);
+        for name in fields_of::<PhysicalScene>() {
+            out.set_item(
+                name,
+                form.get_item(name)?
+                    .unwrap_or_else(|| py.None().into_bound(py)),
+            )?;
+        }
+        Ok(out)
+    }
+
+    /// From the serde JSON (infinite lengths as `"inf"`), validated;
+    /// unknown and missing keys raise ValueError naming them.
+    #[classmethod]
+    fn from_json<'py>(cls: &Bound<'py, PyType>, s: &str) -> PyResult<Bound<'py, PyAny>> {
+        let v: serde_json::Value = serde_json::from_str(s)
+            .map_err(|e| PyValueError::new_err(format!("invalid physical scene JSON: {e}")))?;
+        if !v.is_object() {
+            return Err(PyValueError::new_err(
+                "invalid physical scene JSON: expected an object",
+            ));
+        }
+        let d = pythonize::pythonize(cls.py(), &v)?;
+        Self::from_dict(cls, &d)
+    }
+
+    /// From a dict of the serde keys (`"inf"` accepted for R1, R2, a).
+    #[classmethod]
+    fn from_dict<'py>(
+        cls: &Bound<'py, PyType>,
+        d: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let inner = Self::build(cls.py(), d)?.inner;
+        Self::of_class(cls.as_any(), inner)
     }
 
     /// The physical scene of `scene` for shear modulus `G` (Pa) and length scale `b` (m).
-    #[staticmethod]
-    #[pyo3(name = "from_scene")]
-    fn py_from_scene(py: Python<'_>, scene: &PyScene, g: f64, b: f64) -> PyResult<Self> {
-        let inner = PhysicalScene::from_scene(&scene.inner, g, b).map_err(|e| solver_err(py, e))?;
-        Ok(PyPhysicalScene { inner })
+    #[classmethod]
+    #[pyo3(name = "from_scene", signature = (scene, G, b))]
+    #[allow(non_snake_case)]
+    fn py_from_scene<'py>(
+        cls: &Bound<'py, PyType>,
+        scene: &Bound<'py, PyAny>,
+        G: &Bound<'py, PyAny>,
+        b: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let py = cls.py();
+        let scene = scene.cast::<PyScene>().map_err(|_| {
+            PyTypeError::new_err(format!(
+                "scene must be a wedgecontact.Scene, got {}",
+                scene
+                    .get_type()
+                    .name()
+                    .map(|n| n.to_string())
+                    .unwrap_or_default()
+            ))
+        })?;
+        let real = |v: &Bound<'py, PyAny>, name: &str| -> PyResult<f64> {
+            if v.is_instance_of::<pyo3::types::PyString>() {
+                return Err(PyTypeError::new_err(format!(
+                    "{name} must be a real number, got str"
+                )));
+            }
+            v.extract::<f64>()
+                .map_err(|_| PyTypeError::new_err(format!("{name} must be a real number")))
+        };
+        let inner = PhysicalScene::from_scene(&scene.get().inner, real(G, "G")?, real(b, "b")?)
+            .map_err(|e| solver_err(py, e))?;
+        Self::of_class(cls.as_any(), inner)
+    }
+
+    /// A copy with some fields changed (validated again).
+    #[pyo3(signature = (**changes))]
+    fn replace<'py>(
+        slf: &Bound<'py, Self>,
+        changes: Option<&Bound<'py, PyDict>>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let py = slf.py();
+        let d = slf.get().to_dict(py)?;
+        if let Some(c) = changes {
+            for (k, v) in c.iter() {
+                if v.is_instance_of::<PyDict>() {
+                    return Err(PyTypeError::new_err(format!(
+                        "{k} must be a wedgecontact object (e.g. a Punch) or None, got dict"
+                    )));
+                }
+            }
+            d.update(c.as_mapping())?;
+        }
+        let inner = Self::build(py, &d)?.inner;
+        Self::of_class(slf.get_type().as_any(), inner)
     }
 
     /// The serde JSON (infinite lengths as `"inf"`).
@@ -53,8 +180,14 @@ impl PyPhysicalScene {
         self.inner.theta()
     }
 
-    /// The dimensionless scene (spec section 4).
-    fn to_scene(&self, py: Python<'_>) -> PyResult<PyScene> {
+    /// True when the force `P` is given (`delta` is then an unknown).
+    #[getter]
+    fn force_control(&self) -> bool {
+        self.inner.force.is_some()
+    }
+
+    /// The dimensionless scene (spec section 4), as a `_core.Scene`.
+    fn _to_scene(&self, py: Python<'_>) -> PyResult<PyScene> {
         let inner = self.inner.to_scene().map_err(|e| solver_err(py, e))?;
         Ok(PyScene { inner })
     }
@@ -66,16 +199,61 @@ impl PyPhysicalScene {
         }
     }
 
-    fn __repr__(&self) -> String {
-        format!("{:?}", self.inner)
+    fn __eq__(&self, other: &Bound<'_, PyAny>) -> PyResult<bool> {
+        match other.cast::<PyPhysicalScene>() {
+            Ok(o) => Ok(o.get().to_json()? == self.to_json()?),
+            Err(_) => Ok(false),
+        }
+    }
+
+    fn __hash__(&self) -> PyResult<u64> {
+        use std::hash::{Hash, Hasher};
+        let mut h = std::collections::hash_map::DefaultHasher::new();
+        self.to_json()?.hash(&mut h);
+        Ok(h.finish())
+    }
+
+    fn __repr__(slf: &Bound<'_, Self>) -> PyResult<String> {
+        let d = slf.get().to_dict(slf.py())?;
+        let mut parts = Vec::new();
+        for (k, v) in d.iter() {
+            if !v.is_none() {
+                parts.push(format!("{}={}", k.str()?, v.repr()?));
+            }
+        }
+        Ok(format!("{}({})", slf.get_type().name()?, parts.join(", ")))
+    }
+
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<(Bound<'py, PyAny>, (String,))> {
+        Ok((
+            slf.get_type().getattr("from_json")?,
+            (slf.get().to_json()?,),
+        ))
     }
 }
 
 impl PyPhysicalScene {
-    fn validated(py: Python<'_>, inner: PhysicalScene) -> PyResult<Self> {
+    /// From the serde form (None values left out: the serde defaults apply), validated.
+    fn build(py: Python<'_>, d: &Bound<'_, PyAny>) -> PyResult<Self> {
+        let d = d
+            .cast::<PyDict>()
+            .map_err(|_| PyValueError::new_err("invalid physical scene: expected an object"))?;
+        let kept = PyDict::new(py);
+        for (k, v) in d.iter() {
+            if !v.is_none() {
+                kept.set_item(k, v)?;
+            }
+        }
+        let inner: PhysicalScene = from_form(kept.as_any(), "physical scene")?;
         inner.validate().map_err(|e| solver_err(py, e))?;
         inner.to_scene().map_err(|e| solver_err(py, e))?;
         Ok(PyPhysicalScene { inner })
+    }
+
+    fn of_class<'py>(cls: &Bound<'py, PyAny>, inner: PhysicalScene) -> PyResult<Bound<'py, PyAny>> {
+        let kw = PyDict::new(cls.py());
+        kw.set_item("_form", PyPhysicalScene { inner })?;
+        cls.call((), Some(&kw))
     }
 }
 
@@ -112,17 +290,9 @@ impl PyPhysicalSolution {
     }
 }
 
-/// Semi-axes of the contact set along x and y (dimensionless).
-#[pyfunction(name = "contact_size")]
-pub fn py_contact_size(sol: &PySolution) -> (f64, f64) {
-    let [a, b] = contact_size(&sol.inner);
-    (a, b)
-}
-
 /// Add this module's names to `_core`.
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<PyPhysicalScene>()?;
     m.add_class::<PyPhysicalSolution>()?;
-    m.add_function(wrap_pyfunction!(py_contact_size, m)?)?;
     Ok(())
 }

@@ -56,8 +56,11 @@ pub(crate) fn wedge_ok(face: Face, alpha: f64, nu: f64) -> Result<()> {
 /// bad.beta = 1.5;
 /// assert!(bad.validate().is_err());
 /// ```
+///
+/// A missing field takes its value in [`Scene::default`] (serde), so scene
+/// files may give only what differs.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(deny_unknown_fields, default)]
 pub struct Scene {
     /// Condition on the face `phi = 0` (Problem A, B or C).
     pub face: Face,
@@ -85,6 +88,13 @@ pub struct Scene {
     /// (and is left out of the JSON, so older scene files read the same).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub punch: Option<Profile>,
+}
+
+/// The scene of the paper's Table 1 with `A = 0.3` (the Python API's defaults).
+impl Default for Scene {
+    fn default() -> Self {
+        Scene::table1(Face::Sliding, 0.3)
+    }
 }
 
 impl Scene {

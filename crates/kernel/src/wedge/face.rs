@@ -6,8 +6,11 @@ use std::str::FromStr;
 use crate::error::KernelError;
 
 /// Boundary condition on the face `phi = 0` of the wedge.
+///
+/// Serde writes the lowercase name and reads any name [`FromStr`] reads
+/// (`"A"`, `"Clamped"`), so scene files and Python arguments share one parser.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
-#[serde(rename_all = "lowercase")]
+#[serde(rename_all = "lowercase", try_from = "String")]
 pub enum Face {
     /// Problem A: normal displacement and shear stresses vanish.
     Sliding,
@@ -59,6 +62,13 @@ impl FromStr for Face {
                 range: "one of \"sliding\" (A), \"clamped\" (B), \"free\" (C)".into(),
             }),
         }
+    }
+}
+
+impl TryFrom<String> for Face {
+    type Error = KernelError;
+    fn try_from(s: String) -> Result<Self, Self::Error> {
+        s.parse()
     }
 }
 
