@@ -98,7 +98,11 @@ def measure() -> dict[str, int]:
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--check", action="store_true", help="exit 1 when a bar is missed")
+    ap.add_argument("--root", help="measure another checkout (e.g. the main branch)")
     args = ap.parse_args()
+    if args.root:
+        global ROOT
+        ROOT = pathlib.Path(args.root).resolve()
     m = measure()
     print(json.dumps(m, indent=1))
     missed = [k for k, bar in BARS.items() if m[k] > bar]

@@ -84,7 +84,7 @@ def test_offset_and_json_forms():
     assert d["punch"] == {"flat_rectangle": {"half_x": 0.1, "half_y": 0.3, "x0": 0.2, "y0": -0.1}}
     assert wc.Scene.from_json(s.to_json()) == s
     # the Rust serde form reads back too
-    native = object.__getattribute__(s, "_native_scene").to_rust_json()
+    native = wc._core.Scene.to_json(s)
     assert wc.Scene.from_json(native) == s
     # no punch: the JSON is the same as before punches existed
     assert "punch" not in json.loads(wc.Scene().to_json())

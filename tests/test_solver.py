@@ -333,7 +333,7 @@ def test_gil_is_released_during_solve():
 
 def test_solution_fields_are_the_rust_serde_fields():
     sol = wc.solve(wc.Scene(compliance=0.5), h=0.25)
-    rust = sol._raw.to_dict()
+    rust = sol.to_serde()
     # one list in Rust (solution.rs), one typed list here; they must agree
     assert sol.fields == tuple(rust)
     assert set(typing.get_type_hints(wc.Solution)) == set(rust)
@@ -353,7 +353,7 @@ def test_half_space_scene_round_trips_through_rust_serde():
     d = json.loads(text)
     assert d["lam"] == "inf" and d["load"] == {"force": {"force": 0.002, "center": 0.1}}
     native = wc._core.Scene.from_json(text)  # Rust reads its own JSON back
-    assert native.to_rust_json() == text
+    assert native.to_json() == text
     assert wc.Scene.from_json(text) == s
     with pytest.raises(ValueError, match="far"):
         wc._core.Scene.from_json(text.replace('"inf"', '"far"'))
@@ -369,10 +369,7 @@ def test_enums_cross_as_enums_and_names_still_work():
     by_name = wc.solve(scene, h=0.25, method="picard", domain="fixed")
     assert by_enum.force == by_name.force and by_enum.method == "picard"
     assert str(wc.Method.NEWTON) == wc.Method.NEWTON.value == "newton"
-    assert (
-        wc._core.solve(scene._native_scene, 1e-4, 0.25, wc.Method.PICARD).to_dict()["method"]
-        == "picard"
-    )
+    assert wc._core.solve(scene, h=0.25, method=wc.Method.PICARD).to_serde()["method"] == "picard"
     with pytest.raises(TypeError, match=r"wedgecontact\.Method"):
         wc.solve(scene, h=0.25, method=1)
     with pytest.raises(ValueError, match="invalid method"):

@@ -6,10 +6,9 @@ wrappers in ``wedgecontact`` add numpy broadcasting and type checks.
 
 from typing import Any, ClassVar, Dict, List, Optional, Tuple, Union, final
 
-from typing_extensions import Self
-
 import numpy as np
 from numpy.typing import NDArray
+from typing_extensions import Self
 
 __version__: str
 BESSEL_NU_MAX: float  # domain of bessel_k_imag: |nu| <= BESSEL_NU_MAX
@@ -138,7 +137,7 @@ class Solution:
     def __new__(cls, raw: Solution, scene: Any = None) -> Self: ...
     def __getattr__(self, name: str) -> Any: ...
     @property
-    def fields(self) -> List[str]: ...
+    def fields(self) -> Tuple[str, ...]: ...
     @property
     def contact_size(self) -> Tuple[float, float]: ...
     def to_serde(self) -> Dict[str, Any]:
@@ -194,7 +193,7 @@ class ToleranceError(ConvergenceError):
     best: Any
     @property
     def estimate(self) -> float: ...
-    def __init__(  # type: ignore[override]
+    def __init__(
         self, message: str, tol: float = ..., best: Any = None, hint: str = ...
     ) -> None: ...
 

@@ -8,6 +8,8 @@ from typing import Any, Dict
 
 import numpy as np
 
+from . import _core
+
 __all__ = ["clean", "solution_dict", "physical_solution_dict"]
 
 
@@ -25,6 +27,8 @@ def clean(v: Any) -> Any:
         return [clean(x) for x in v]
     if dataclasses.is_dataclass(v) and not isinstance(v, type):
         return clean(dataclasses.asdict(v))
+    if isinstance(v, _core.Attempt):
+        return clean(v.to_dict())
     return v
 
 

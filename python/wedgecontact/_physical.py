@@ -16,6 +16,7 @@ from ._solver import Scene, Solution, _punch
 
 __all__ = ["PhysicalScene", "PhysicalSolution"]
 
+
 class PhysicalScene(_core.PhysicalScene):
     """A contact problem in SI units; pass the parameters by keyword.
 

@@ -18,6 +18,7 @@ from . import _core
 
 __all__ = ["Punch"]
 
+
 def _array(v: Any, name: str, ndim: int) -> Any:
     try:
         a = np.asarray(v, dtype=np.float64)

@@ -5,7 +5,6 @@ from __future__ import annotations
 
 from typing import Any, ClassVar, Dict, List, Optional, Protocol, Tuple, runtime_checkable
 
-
 __all__ = ["SceneLike"]
 
 

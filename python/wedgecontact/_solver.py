@@ -77,7 +77,6 @@ class Scene(_core.Scene):
     the methods that call the solver.
     """
 
-
     kind: ClassVar[str] = "dimensionless"
     units: ClassVar[str] = "dimensionless"
 
@@ -187,11 +186,9 @@ class Solution(_core.Solution):
     timings: Dict[str, float]
     no_contact: bool
 
-    scene: Optional[Scene]
-
     def __init__(self, raw: Any, scene: Optional[Scene] = None) -> None:
         # The fields are Rust's (``_core.Solution``, a copy of ``raw``).
-        self.scene = scene
+        self.scene: Optional[Scene] = scene
 
     def pressure_at(self, x: ArrayLike, y: ArrayLike) -> FloatOrArray:
         """Pressure at ``(x, y)``: exact at nodes, bilinear between, 0 outside the rectangle.

@@ -68,9 +68,8 @@ def _clean(v: Any) -> Any:
 
 
 def _table1(args: argparse.Namespace) -> int:
-    from ._solver import table1
-
     from ._cli_solve import solve_options
+    from ._solver import table1
 
     rows = table1(**solve_options(args))
     failed = [r for r in rows if r.get("error")]

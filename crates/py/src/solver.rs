@@ -12,7 +12,7 @@ use pyo3::exceptions::{
 };
 use pyo3::prelude::*;
 use pyo3::sync::PyOnceLock;
-use pyo3::types::{PyDict, PyList, PyType};
+use pyo3::types::{PyDict, PyList, PyTuple, PyType};
 use serde::{Deserialize, Serialize};
 use wedgecontact_solver::{
     curve, solve, table1, Domain, Load, Method, Par, Profile, Scene, Solution, SolveOptions,
@@ -665,8 +665,8 @@ impl PySolution {
 
     /// The field names, in the Rust order (the serde form's keys).
     #[getter]
-    fn fields<'py>(&self, py: Python<'py>) -> PyResult<Vec<String>> {
-        self.attrs(py)?.keys().extract()
+    fn fields<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyTuple>> {
+        PyTuple::new(py, self.attrs(py)?.keys())
     }
 
     fn __getattr__<'py>(&self, py: Python<'py>, name: &str) -> PyResult<Bound<'py, PyAny>> {

@@ -38,6 +38,7 @@ from typing import Any, Dict, Optional, Sequence
 
 import numpy as np
 
+from .. import _core
 from .checks import classify, independent_residual, operator_matrix, picard_rho, stability_sweep
 from .common import _Progress, hertz_force
 from .contact_sections import contact_section, stability_section
@@ -68,6 +69,8 @@ def _jsonable(v: Any) -> Any:
         return str(v)
     if dataclasses.is_dataclass(v) and not isinstance(v, type):
         return _jsonable(dataclasses.asdict(v))
+    if isinstance(v, _core.Attempt):  # a Rust class: its serde form
+        return _jsonable(v.to_dict())
     return v
 
 
