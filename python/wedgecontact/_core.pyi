@@ -8,7 +8,7 @@ from typing import Any, ClassVar, Dict, List, Optional, Tuple, Union, final
 
 import numpy as np
 from numpy.typing import NDArray
-from typing_extensions import Self
+from typing_extensions import Self, disjoint_base
 
 __version__: str
 BESSEL_NU_MAX: float  # domain of bessel_k_imag: |nu| <= BESSEL_NU_MAX
@@ -107,6 +107,7 @@ class Wedge:
         self, r: NDArray[np.float64], x: NDArray[np.float64], dz: NDArray[np.float64]
     ) -> NDArray[np.float64]: ...
 
+@disjoint_base
 class Scene:
     """A validated scene, frozen, built from keywords through Rust's serde form.
 
@@ -131,6 +132,7 @@ class Scene:
     def __hash__(self) -> int: ...
     def __reduce__(self) -> Tuple[Any, Tuple[str]]: ...
 
+@disjoint_base
 class Solution:
     """A converged solution: the serde fields of Rust's ``Solution``, grids as numpy arrays."""
 
@@ -191,8 +193,7 @@ class ConvergenceError(RuntimeError):
 class ToleranceError(ConvergenceError):
     tol: float
     best: Any
-    @property
-    def estimate(self) -> float: ...
+    estimate: float
     def __init__(
         self, message: str, tol: float = ..., best: Any = None, hint: str = ...
     ) -> None: ...
@@ -235,6 +236,7 @@ def punch_form(d: Dict[str, Any]) -> Dict[str, Any]:
 
 FIT_OPTIONS: Dict[str, Any]
 
+@disjoint_base
 class PhysicalScene:
     """A validated scene in SI units, frozen, built from keywords through Rust's serde form."""
 

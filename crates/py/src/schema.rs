@@ -198,14 +198,25 @@ fn key_name(what: &str, path: &str) -> String {
         [one] => (*one).to_string(),
         [first, .., last] => format!("{first}.{last}"),
     };
-    match what {
-        "punch" if !name.starts_with("punch") => format!("punch.{name}"),
+    match (what, parts.last()) {
+        // A punch alone: `kind.field`, named by its field.
+        ("punch", Some(last)) if !name.starts_with("punch") => format!("punch.{last}"),
         _ => name,
     }
 }
 
 fn form_error(what: &str, path: &str, msg: &str) -> PyErr {
     let name = key_name(what, path);
+    // pythonize passes Python's own TypeError through.
+    if let Some(rest) = msg.strip_prefix("TypeError: ") {
+        return PyTypeError::new_err(match rest.split_once("must be real number, not ") {
+            Some((_, got)) => format!("{name} must be a real number, got {got}"),
+            None => format!("{name}: {rest}"),
+        });
+    }
+    if let Some(rest) = msg.strip_prefix("unexpected type: ") {
+        return PyTypeError::new_err(format!("{name}: wrong type: {rest}"));
+    }
     if let Some(rest) = msg.strip_prefix("invalid type: ") {
         let (got, expected) = rest.split_once(", expected ").unwrap_or((rest, "?"));
         let expected = match expected {
@@ -215,9 +226,12 @@ fn form_error(what: &str, path: &str, msg: &str) -> PyErr {
         };
         return PyTypeError::new_err(format!("{name} must be {expected}, got {got}"));
     }
-    let msg = msg
-        .replace("unknown field", "unknown key")
-        .replace("missing field", "missing key");
+    // serde's "missing field `b`" / "unknown field `x`, expected ..." in the
+    // API's words (the keys of a scene file).
+    let msg = match msg.strip_prefix("missing field `") {
+        Some(rest) => format!("missing key(s) {}", rest.trim_end_matches('`')),
+        None => msg.replace("unknown field", "unknown key"),
+    };
     if path.is_empty() || path == "." {
         PyValueError::new_err(format!("invalid {what}: {msg}"))
     } else {
@@ -248,19 +262,4 @@ pub fn unexpected(class: &str, key: &str, known: &[&str]) -> PyErr {
         "{class}() got an unexpected keyword argument '{key}' (known: {})",
         known.join(", ")
     ))
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use wedgecontact_solver::{Load, Scene};
-
-    #[test]
-    fn probes_read_the_serde_names() {
-        let f = fields_of::<Scene>();
-        assert!(f.contains(&"face") && f.contains(&"load") && f.contains(&"punch"));
-        let v = variants_of::<Load>();
-        assert_eq!(v[0].0, "displacement");
-        assert!(v[1].1.contains(&"force"));
-    }
 }

@@ -270,6 +270,16 @@ impl PySolveOptions {
     }
 }
 
+/// An error reading a file as the ValueError `invalid {what}: ...`.
+pub(crate) fn in_file(py: Python<'_>, e: PyErr, what: &str) -> PyErr {
+    let msg = e.value(py).to_string();
+    let msg = msg
+        .strip_prefix("invalid scene: ")
+        .or_else(|| msg.strip_prefix("invalid physical scene: "))
+        .unwrap_or(&msg);
+    PyValueError::new_err(format!("invalid {what}: {msg}"))
+}
+
 fn no_attr(class: &str, name: &str) -> PyErr {
     PyAttributeError::new_err(format!("'{class}' object has no attribute '{name}'"))
 }
@@ -371,6 +381,11 @@ impl Flat {
                     base.set_item(&key, v)?;
                 } else if names.contains(&key.as_str()) {
                     given.set_item(&key, v)?;
+                } else if dicts {
+                    return Err(PyValueError::new_err(format!(
+                        "unknown key `{key}` (known: {})",
+                        names.join(", ")
+                    )));
                 } else {
                     return Err(unexpected("Scene", &key, &names));
                 }
@@ -414,7 +429,8 @@ impl Flat {
         if let Err(e) = from_form::<Load>(probe.as_any(), "load") {
             let with = fields.iter().find(|f| inner.contains(f).unwrap_or(false));
             let missing = fields.iter().find(|f| !inner.contains(f).unwrap_or(true));
-            if let (Some(w), Some(m)) = (with, missing) {
+            let is_missing = e.to_string().contains("missing key");
+            if let (true, Some(w), Some(m)) = (is_missing, with, missing) {
                 return Err(PyValueError::new_err(format!(
                     "invalid {w}: it needs {m} (pass {m} too)"
                 )));
@@ -529,7 +545,7 @@ impl PyScene {
             ));
         }
         let d = pythonize::pythonize(py, &v)?;
-        Self::from_dict(cls, &d)
+        Self::from_dict(cls, &d).map_err(|e| in_file(py, e, "scene JSON"))
     }
 
     /// From a dict: the Rust serde form (with `load`) or the flat form.

@@ -10,7 +10,7 @@ use wedgecontact_solver::units::{PhysicalScene, PhysicalSolution};
 
 use crate::convert::to_py;
 use crate::schema::{fields_of, from_form, to_form, unexpected};
-use crate::solver::{points, solver_err, PyScene, PySolution};
+use crate::solver::{in_file, points, solver_err, PyScene, PySolution};
 
 /// A validated scene in SI units (`wedgecontact.PhysicalScene` derives from
 /// it): built from keyword arguments through the serde form of
@@ -99,7 +99,7 @@ impl PyPhysicalScene {
             ));
         }
         let d = pythonize::pythonize(cls.py(), &v)?;
-        Self::from_dict(cls, &d)
+        Self::from_dict(cls, &d).map_err(|e| in_file(cls.py(), e, "physical scene"))
     }
 
     /// From a dict of the serde keys (`"inf"` accepted for R1, R2, a).
