@@ -448,15 +448,31 @@ impl Flat {
 #[pyclass(name = "Scene", module = "wedgecontact._core", frozen, subclass)]
 pub struct PyScene {
     pub(crate) inner: Scene,
+    /// The flat form, built once (the scene is frozen).
+    flat: PyOnceLock<Py<PyDict>>,
 }
 
 impl PyScene {
+    pub(crate) fn wrap(inner: Scene) -> Self {
+        PyScene {
+            inner,
+            flat: PyOnceLock::new(),
+        }
+    }
+
+    fn flat<'py>(&self, py: Python<'py>) -> PyResult<&Bound<'py, PyDict>> {
+        let d = self.flat.get_or_try_init(py, || {
+            Ok::<_, PyErr>(Flat::get().of(py, &self.inner)?.unbind())
+        })?;
+        Ok(d.bind(py))
+    }
+
     /// Validate (GIL released, panics caught) and wrap.
     pub(crate) fn validated(py: Python<'_>, inner: Scene) -> PyResult<Self> {
         py.detach(|| no_panic(|| inner.validate()))
             .map_err(panic_err)?
             .map_err(|e| solver_err(py, e))?;
-        Ok(PyScene { inner })
+        Ok(PyScene::wrap(inner))
     }
 
     /// An instance of `cls` (a subclass) holding `inner`.
@@ -466,7 +482,7 @@ impl PyScene {
     ) -> PyResult<Bound<'py, PyAny>> {
         let py = cls.py();
         let kw = PyDict::new(py);
-        kw.set_item("_form", PyScene { inner })?;
+        kw.set_item("_form", PyScene::wrap(inner))?;
         cls.call((), Some(&kw))
     }
 }
@@ -484,9 +500,7 @@ impl PyScene {
         kwargs: Option<&Bound<'_, PyDict>>,
     ) -> PyResult<Self> {
         if let Some(s) = _form {
-            return Ok(PyScene {
-                inner: s.inner.clone(),
-            });
+            return Ok(PyScene::wrap(s.inner.clone()));
         }
         let form = Flat::get().form(py, kwargs, false)?;
         Self::validated(py, from_form(form.as_any(), "scene")?)
@@ -499,8 +513,7 @@ impl PyScene {
     }
 
     fn __getattr__<'py>(&self, py: Python<'py>, name: &str) -> PyResult<Bound<'py, PyAny>> {
-        Flat::get()
-            .of(py, &self.inner)?
+        self.flat(py)?
             .get_item(name)?
             .ok_or_else(|| no_attr("Scene", name))
     }
@@ -519,7 +532,7 @@ impl PyScene {
 
     /// The flat form as a dict (`lam = inf` a float; `punch` left out when None).
     fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
-        let d = Flat::get().of(py, &self.inner)?;
+        let d = self.flat(py)?.copy()?;
         if self.inner.punch.is_none() {
             d.del_item("punch")?;
         }

@@ -5,6 +5,7 @@
 use numpy::{PyArray1, PyReadonlyArray1};
 use pyo3::exceptions::{PyAttributeError, PyTypeError, PyValueError};
 use pyo3::prelude::*;
+use pyo3::sync::PyOnceLock;
 use pyo3::types::{PyDict, PyType};
 use wedgecontact_solver::units::{PhysicalScene, PhysicalSolution};
 
@@ -23,6 +24,8 @@ use crate::solver::{in_file, points, solver_err, PyScene, PySolution};
 )]
 pub struct PyPhysicalScene {
     pub(crate) inner: PhysicalScene,
+    /// The fields as a dict, built once (the scene is frozen).
+    form: PyOnceLock<Py<PyDict>>,
 }
 
 #[pymethods]
@@ -37,9 +40,7 @@ impl PyPhysicalScene {
         kwargs: Option<&Bound<'_, PyDict>>,
     ) -> PyResult<Self> {
         if let Some(s) = _form {
-            return Ok(PyPhysicalScene {
-                inner: s.inner.clone(),
-            });
+            return Ok(PyPhysicalScene::wrap(s.inner.clone()));
         }
         let d = match kwargs {
             Some(k) => k.copy()?,
@@ -67,7 +68,7 @@ impl PyPhysicalScene {
     }
 
     fn __getattr__<'py>(&self, py: Python<'py>, name: &str) -> PyResult<Bound<'py, PyAny>> {
-        self.to_dict(py)?.get_item(name)?.ok_or_else(|| {
+        self.form(py)?.get_item(name)?.ok_or_else(|| {
             PyAttributeError::new_err(format!("'PhysicalScene' object has no attribute '{name}'"))
         })
     }
@@ -75,16 +76,7 @@ impl PyPhysicalScene {
     /// The fields as a dict (None for an absent `delta, P, H, R1, R2, punch`;
     /// infinite lengths as floats).
     fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
-        let form = to_form(py, &self.inner)?;
-        let out = PyDict::new(py);
-        for name in fields_of::<PhysicalScene>() {
-            out.set_item(
-                name,
-                form.get_item(name)?
-                    .unwrap_or_else(|| py.None().into_bound(py)),
-            )?;
-        }
-        Ok(out)
+        self.form(py)?.copy()
     }
 
     /// From the serde JSON (infinite lengths as `"inf"`), validated;
@@ -189,7 +181,7 @@ impl PyPhysicalScene {
     /// The dimensionless scene (spec section 4), as a `_core.Scene`.
     fn _to_scene(&self, py: Python<'_>) -> PyResult<PyScene> {
         let inner = self.inner.to_scene().map_err(|e| solver_err(py, e))?;
-        Ok(PyScene { inner })
+        Ok(PyScene::wrap(inner))
     }
 
     /// A solution of this scene's dimensionless scene in SI units.
@@ -233,6 +225,30 @@ impl PyPhysicalScene {
 }
 
 impl PyPhysicalScene {
+    fn wrap(inner: PhysicalScene) -> Self {
+        PyPhysicalScene {
+            inner,
+            form: PyOnceLock::new(),
+        }
+    }
+
+    /// Every serde key, None for an absent one (built once).
+    fn form<'py>(&self, py: Python<'py>) -> PyResult<&Bound<'py, PyDict>> {
+        let d = self.form.get_or_try_init(py, || -> PyResult<Py<PyDict>> {
+            let form = to_form(py, &self.inner)?;
+            let out = PyDict::new(py);
+            for name in fields_of::<PhysicalScene>() {
+                out.set_item(
+                    name,
+                    form.get_item(name)?
+                        .unwrap_or_else(|| py.None().into_bound(py)),
+                )?;
+            }
+            Ok(out.unbind())
+        })?;
+        Ok(d.bind(py))
+    }
+
     /// From the serde form (None values left out: the serde defaults apply), validated.
     fn build(py: Python<'_>, d: &Bound<'_, PyAny>) -> PyResult<Self> {
         let d = d
@@ -247,12 +263,12 @@ impl PyPhysicalScene {
         let inner: PhysicalScene = from_form(kept.as_any(), "physical scene")?;
         inner.validate().map_err(|e| solver_err(py, e))?;
         inner.to_scene().map_err(|e| solver_err(py, e))?;
-        Ok(PyPhysicalScene { inner })
+        Ok(PyPhysicalScene::wrap(inner))
     }
 
     fn of_class<'py>(cls: &Bound<'py, PyAny>, inner: PhysicalScene) -> PyResult<Bound<'py, PyAny>> {
         let kw = PyDict::new(cls.py());
-        kw.set_item("_form", PyPhysicalScene { inner })?;
+        kw.set_item("_form", PyPhysicalScene::wrap(inner))?;
         cls.call((), Some(&kw))
     }
 }
