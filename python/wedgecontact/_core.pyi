@@ -264,6 +264,9 @@ class PhysicalScene:
 
 @final
 class PhysicalSolution:
+    @property
+    def fields(self) -> Tuple[str, ...]: ...
+    def __getattr__(self, name: str) -> Any: ...
     def to_dict(self) -> Dict[str, Any]:
         """The SI fields of the Rust ``PhysicalSolution`` in their serde form."""
     @property

@@ -141,18 +141,14 @@ class PhysicalSolution:
         self.scene = scene
         self.dimensionless = sol
         self.contact: NDArray[np.bool_] = sol.contact
-        d = self._raw.to_dict()
         #: The SI field names (the Rust ``PhysicalSolution``'s serde keys).
-        self.fields: Tuple[str, ...] = tuple(d)
-        for name, value in d.items():
-            if name in ("x", "y", "pressure"):
-                value = np.asarray(value, dtype=np.float64)
-                if name == "pressure":
-                    value = value.reshape(sol.pressure.shape)
-                value.flags.writeable = False
-            elif name == "contact_size":
-                value = tuple(value)
-            setattr(self, name, value)
+        self.fields: Tuple[str, ...] = tuple(self._raw.fields)
+
+    def __getattr__(self, name: str) -> Any:
+        # The SI fields are Rust's (numpy arrays for the grids).
+        if name.startswith("__") or name == "_raw":
+            raise AttributeError(name)
+        return getattr(self._raw, name)
 
     method = property(lambda self: self.dimensionless.method, doc="As in Solution.")
     iterations = property(lambda self: self.dimensionless.iterations, doc="As in Solution.")

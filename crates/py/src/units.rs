@@ -2,11 +2,11 @@
 //! the same JSON as the Rust crate's serde form), its dimensionless scene,
 //! and a solution in SI units. Conversions only.
 
-use numpy::{PyArray1, PyReadonlyArray1};
+use numpy::{PyArray1, PyArrayMethods, PyReadonlyArray1, ToPyArray};
 use pyo3::exceptions::{PyAttributeError, PyTypeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::sync::PyOnceLock;
-use pyo3::types::{PyDict, PyType};
+use pyo3::types::{PyDict, PyTuple, PyType};
 use wedgecontact_solver::units::{PhysicalScene, PhysicalSolution};
 
 use crate::convert::to_py;
@@ -188,6 +188,7 @@ impl PyPhysicalScene {
     fn solution_to_si(&self, sol: &PySolution) -> PyPhysicalSolution {
         PyPhysicalSolution {
             inner: self.inner.solution_to_si(&sol.inner),
+            attrs: PyOnceLock::new(),
         }
     }
 
@@ -277,6 +278,8 @@ impl PyPhysicalScene {
 #[pyclass(name = "PhysicalSolution", module = "wedgecontact._core", frozen)]
 pub struct PyPhysicalSolution {
     inner: PhysicalSolution,
+    /// The SI fields as attributes, built once.
+    attrs: PyOnceLock<Py<PyDict>>,
 }
 
 #[pymethods]
@@ -287,6 +290,22 @@ impl PyPhysicalSolution {
         let d = to_py(py, &self.inner)?;
         d.del_item("dimensionless")?;
         Ok(d)
+    }
+
+    /// The SI field names (the serde keys, the dimensionless solution left out).
+    #[getter]
+    fn fields<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyTuple>> {
+        PyTuple::new(py, self.attrs(py)?.keys())
+    }
+
+    /// The SI fields as attributes: the grids as read-only numpy arrays
+    /// (`pressure[j, i]` at `(x[i], y[j])`), `contact_size` a pair.
+    fn __getattr__<'py>(&self, py: Python<'py>, name: &str) -> PyResult<Bound<'py, PyAny>> {
+        self.attrs(py)?.get_item(name)?.ok_or_else(|| {
+            PyAttributeError::new_err(format!(
+                "'PhysicalSolution' object has no attribute '{name}'"
+            ))
+        })
     }
 
     /// Position of the wedge's edge on `x`, m: 0, or `-inf` for the half-space.
@@ -311,4 +330,25 @@ pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<PyPhysicalScene>()?;
     m.add_class::<PyPhysicalSolution>()?;
     Ok(())
+}
+
+impl PyPhysicalSolution {
+    fn attrs<'py>(&self, py: Python<'py>) -> PyResult<&Bound<'py, PyDict>> {
+        let d = self.attrs.get_or_try_init(py, || -> PyResult<Py<PyDict>> {
+            let s = &self.inner;
+            let d = to_py(py, s)?.cast_into::<PyDict>()?;
+            d.del_item("dimensionless")?;
+            let frozen = |a: Bound<'py, PyAny>| -> PyResult<Bound<'py, PyAny>> {
+                a.getattr("flags")?.setattr("writeable", false)?;
+                Ok(a)
+            };
+            d.set_item("x", frozen(s.x.to_pyarray(py).into_any())?)?;
+            d.set_item("y", frozen(s.y.to_pyarray(py).into_any())?)?;
+            let p = s.pressure.to_pyarray(py).reshape([s.y.len(), s.x.len()])?;
+            d.set_item("pressure", frozen(p.into_any())?)?;
+            d.set_item("contact_size", (s.contact_size[0], s.contact_size[1]))?;
+            Ok(d.unbind())
+        })?;
+        Ok(d.bind(py))
+    }
 }
