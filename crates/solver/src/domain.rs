@@ -32,7 +32,7 @@ use crate::grid::{Grid, Rectangle};
 use crate::punch::Profile;
 use crate::refine;
 use crate::scene::{Load, Scene};
-use crate::solution::Solution;
+use crate::report::solution::Solution;
 use crate::SolveOptions;
 
 /// Which computational rectangle [`crate::solve`] uses.

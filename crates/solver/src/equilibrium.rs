@@ -12,7 +12,7 @@ use crate::grid::Grid;
 use crate::method::{auto, newton, Attempt, Method, Problem, Scheme, Termination};
 use crate::operator::Operator;
 use crate::scene::{Load, Scene};
-use crate::solution::Timings;
+use crate::report::solution::Timings;
 use crate::SolveOptions;
 
 /// Relative accuracy of `P` (and of the centre, relative to `eps`) under force control.

@@ -3,7 +3,7 @@
 use thiserror::Error;
 use wedgecontact_kernel::KernelError;
 
-use crate::solution::Solution;
+use crate::report::{Attempt, Rectangle, Solution};
 
 /// Everything that can go wrong in [`crate::solve`]. A result is never
 /// returned unconverged: failure to converge is [`SolverError::Convergence`].
@@ -34,7 +34,7 @@ pub enum SolverError {
         hint: String,
         /// The method runs behind the failure, as data (empty when the
         /// failure is not a method's: force control, the final check).
-        attempts: Vec<crate::method::Attempt>,
+        attempts: Vec<Attempt>,
     },
     /// The cancel flag of [`crate::SolveOptions`] was raised.
     #[error("interrupted")]
@@ -76,7 +76,7 @@ pub enum SolverError {
     #[error("{detail}")]
     Domain {
         /// The rectangle solved on.
-        rectangle: crate::grid::Rectangle,
+        rectangle: Rectangle,
         /// The side the contact reaches: `"x_lo"`, `"x_hi"`, `"y"` (both
         /// `|y| = y_half`), or `"edge"` (the rectangle cannot pass the edge).
         side: &'static str,

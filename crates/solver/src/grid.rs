@@ -6,63 +6,9 @@ use serde::Serialize;
 
 use crate::error::{Result, SolverError};
 use crate::memory;
-
-/// A computational rectangle `x_lo <= x <= x_hi, |y| <= y_half` in the
-/// dimensionless variables of spec section 4 (x is the offset from `lam`).
-///
-/// ```
-/// use wedgecontact_solver::grid::Rectangle;
-/// let s = Rectangle::paper(0.5);
-/// assert_eq!((s.x_lo, s.x_hi, s.y_half), (-0.5, 0.5, 1.0));
-/// assert!(s.contains(&Rectangle { x_lo: -0.25, x_hi: 0.5, y_half: 1.0 }));
-/// ```
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-pub struct Rectangle {
-    /// Side nearest the edge of the wedge (`x_lo > -lam`).
-    pub x_lo: f64,
-    /// Side farthest from the edge.
-    pub x_hi: f64,
-    /// Half-length along the edge.
-    pub y_half: f64,
-}
-
-impl Rectangle {
-    /// The paper's `S = {|x| <= eps, |y| <= 1}`.
-    pub fn paper(eps: f64) -> Rectangle {
-        Rectangle {
-            x_lo: -eps,
-            x_hi: eps,
-            y_half: 1.0,
-        }
-    }
-
-    /// True when `other` lies inside this rectangle (sides may coincide).
-    pub fn contains(&self, other: &Rectangle) -> bool {
-        let tiny = 1e-12 * (1.0 + self.x_hi.abs().max(self.x_lo.abs()).max(self.y_half));
-        other.x_lo >= self.x_lo - tiny
-            && other.x_hi <= self.x_hi + tiny
-            && other.y_half <= self.y_half + tiny
-    }
-
-    /// The smallest rectangle holding both.
-    pub fn union(&self, other: &Rectangle) -> Rectangle {
-        Rectangle {
-            x_lo: self.x_lo.min(other.x_lo),
-            x_hi: self.x_hi.max(other.x_hi),
-            y_half: self.y_half.max(other.y_half),
-        }
-    }
-}
-
-impl std::fmt::Display for Rectangle {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(
-            f,
-            "[{}, {}] x [{}, {}]",
-            self.x_lo, self.x_hi, -self.y_half, self.y_half
-        )
-    }
-}
+use crate::report::solution::bilinear;
+// Plain report data, below every layer; its public path stays here.
+pub use crate::report::Rectangle;
 
 /// Nodes `x_i = x_lo + i h`, `y_j = -y_half + j h` of a [`Rectangle`];
 /// pressure is constant on the `h x h` cell centred at each node. Values
@@ -192,42 +138,4 @@ impl Grid {
         }
         out
     }
-}
-
-/// Bilinear interpolation of `values` (row-major on nodes `xs x ys`, spacing
-/// `h`) at `(x, y)`: exact at nodes, 0 outside.
-pub(crate) fn bilinear(xs: &[f64], ys: &[f64], h: f64, values: &[f64], x: f64, y: f64) -> f64 {
-    let (nx, ny) = (xs.len(), ys.len());
-    if nx < 2 || ny < 2 || values.len() != nx * ny {
-        return 0.0;
-    }
-    let (fx, fy) = ((x - xs[0]) / h, (y - ys[0]) / h);
-    let tiny = 1e-9;
-    let inside =
-        fx >= -tiny && fy >= -tiny && fx <= (nx - 1) as f64 + tiny && fy <= (ny - 1) as f64 + tiny;
-    if !inside {
-        return 0.0;
-    }
-    let i = (fx.max(0.0).floor() as usize).min(nx - 2);
-    let j = (fy.max(0.0).floor() as usize).min(ny - 2);
-    let (tx, ty) = (
-        (fx - i as f64).clamp(0.0, 1.0),
-        (fy - j as f64).clamp(0.0, 1.0),
-    );
-    let v = |i: usize, j: usize| values[j * nx + i];
-    // The weights 0 and 1 pick a node value exactly.
-    let lerp = |a: f64, b: f64, t: f64| {
-        if t == 0.0 {
-            a
-        } else if t == 1.0 {
-            b
-        } else {
-            a + t * (b - a)
-        }
-    };
-    lerp(
-        lerp(v(i, j), v(i + 1, j), tx),
-        lerp(v(i, j + 1), v(i + 1, j + 1), tx),
-        ty,
-    )
 }

@@ -30,6 +30,8 @@
 // Index loops mirror the formulas (node p, line i, frequency f).
 #![allow(clippy::needless_range_loop)]
 
+pub mod report;
+
 pub mod budget;
 pub mod cache;
 pub mod domain;
@@ -46,7 +48,6 @@ pub mod refine;
 pub mod rim;
 pub mod scene;
 pub mod serde_inf;
-pub mod solution;
 pub mod table1;
 pub mod units;
 
@@ -60,7 +61,7 @@ pub use method::{Attempt, Method, Scheme, Termination};
 pub use punch::{BoundingBox, Profile};
 pub use refine::{EstimateRule, Kind};
 pub use scene::{Load, Scene};
-pub use solution::{ForceValue, Solution, Timings};
+pub use report::{solution, ForceValue, Solution, Timings};
 pub use wedgecontact_kernel::{wedge::Face, KernelError, Par};
 
 /// Knobs of [`solve`].

@@ -43,8 +43,11 @@ use crate::equilibrium::{solve_grid, GridSolution, Warm};
 use crate::error::{Result, SolverError};
 use crate::grid::Grid;
 use crate::scene::{Load, Scene};
-use crate::solution::{ForceValue, Solution, Timings};
+use crate::report::solution::{ForceValue, Solution, Timings};
 use crate::SolveOptions;
+
+// Plain report data, below every layer; its public path stays here.
+pub use crate::report::EstimateRule;
 
 /// Grids solved before a tolerance-driven refinement may stop.
 pub const MIN_GRIDS: usize = 3;
@@ -84,26 +87,6 @@ impl Kind {
             Kind::Coated => 2.0,
         }
     }
-}
-
-/// Which branch of the rule produced an estimate (module docs).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "snake_case")]
-pub enum EstimateRule {
-    /// Same-sign differences, observed order within `[P_MIN, theory]`.
-    Fitted,
-    /// Same-sign differences falling faster than theory: theory's order used.
-    Clipped,
-    /// Same-sign differences falling slower than `h^P_MIN`: `P_MIN` used.
-    Preasymptotic,
-    /// Differences of opposite sign: the larger difference.
-    Oscillating,
-    /// Two grids only: the one difference.
-    OneDifference,
-    /// The last three values are equal (e.g. no contact): zero.
-    Unchanged,
-    /// One grid only: no estimate (NaN).
-    Unavailable,
 }
 
 /// An estimate of the relative error of the last of a sequence of values.

@@ -10,7 +10,7 @@ use wedgecontact_kernel::{wedge::Face, Par};
 
 use crate::error::Result;
 use crate::scene::Scene;
-use crate::solution::Solution;
+use crate::report::solution::Solution;
 use crate::{solve, SolveOptions};
 
 /// The abscissae of the table, `x = -0.375 ... 0.375` at `y = 0`.

@@ -32,7 +32,7 @@ use wedgecontact_kernel::wedge::Face;
 use crate::error::{check, Result, SolverError};
 use crate::punch::Profile;
 use crate::scene::{Load, Scene};
-use crate::solution::Solution;
+use crate::report::solution::Solution;
 use crate::SolveOptions;
 
 fn default_face() -> Face {

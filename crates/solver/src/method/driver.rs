@@ -4,24 +4,9 @@
 //! its state); [`drive`] runs it under a [`Control`] until
 //! [`Termination::judge`] stops it.
 
-use serde::{Deserialize, Serialize};
-
 use super::Control;
+use crate::report::Termination;
 use crate::error::Result;
-
-/// Why an iteration stopped.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum Termination {
-    /// The residual reached the problem's `residual_tol`.
-    Converged,
-    /// The iteration budget ran out while the residual still fell.
-    MaxIter,
-    /// The residual grew: the map is not a contraction here.
-    Diverged,
-    /// No progress (no descent direction, or the residual stopped falling).
-    Stagnated,
-}
 
 impl Termination {
     /// The stopping rule shared by the methods, after iteration `it` with

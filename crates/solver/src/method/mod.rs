@@ -18,11 +18,11 @@ pub mod newton;
 mod params;
 pub mod picard;
 mod precond;
-mod report;
 
-pub use driver::{Outcome, Termination};
+pub use driver::Outcome;
 pub use params::{NewtonParams, Params, PicardParams};
-pub use report::{Attempt, Scheme};
+// The report types live below every layer (crate::report); their public paths stay here.
+pub use crate::report::{Attempt, Method, Scheme, Termination};
 
 use serde::{Deserialize, Serialize};
 use std::str::FromStr;
@@ -37,25 +37,7 @@ use crate::operator::Operator;
 /// least (tighter for very small `tol`: [`crate::budget::residual_tol`]).
 pub const RESIDUAL_TOL: f64 = 1e-10;
 
-/// Which iteration to run.
-///
-/// ```
-/// use wedgecontact_solver::Method;
-/// assert_eq!("newton".parse::<Method>().unwrap(), Method::Newton);
-/// assert!("gauss".parse::<Method>().is_err());
-/// ```
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
-#[serde(rename_all = "lowercase")]
-pub enum Method {
-    /// Bare method for `A = 0`; otherwise a contraction estimate picks, with fallback.
-    #[default]
-    Auto,
-    /// Successive approximations `v <- g - C q(v)` (needs `A > 0`).
-    Picard,
-    /// Newton on `v + C q(v) = g` (`A > 0`), active-set Newton (`A = 0`).
-    Newton,
-}
-
+// Here rather than beside the enum: parsing fails with a SolverError, a layer above the report.
 impl FromStr for Method {
     type Err = SolverError;
     fn from_str(s: &str) -> Result<Self> {
@@ -69,16 +51,6 @@ impl FromStr for Method {
                 range: "one of \"auto\", \"picard\", \"newton\"".into(),
             }),
         }
-    }
-}
-
-impl std::fmt::Display for Method {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.pad(match self {
-            Method::Auto => "auto",
-            Method::Picard => "picard",
-            Method::Newton => "newton",
-        })
     }
 }
 

@@ -1,8 +1,49 @@
-//! Typed reports of method runs.
+//! Typed reports of method runs: which method, which scheme, why it stopped.
 
 use serde::{Deserialize, Serialize};
 
-use super::{Method, Termination};
+/// Which iteration to run.
+///
+/// ```
+/// use wedgecontact_solver::Method;
+/// assert_eq!("newton".parse::<Method>().unwrap(), Method::Newton);
+/// assert!("gauss".parse::<Method>().is_err());
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Method {
+    /// Bare method for `A = 0`; otherwise a contraction estimate picks, with fallback.
+    #[default]
+    Auto,
+    /// Successive approximations `v <- g - C q(v)` (needs `A > 0`).
+    Picard,
+    /// Newton on `v + C q(v) = g` (`A > 0`), active-set Newton (`A = 0`).
+    Newton,
+}
+
+impl std::fmt::Display for Method {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.pad(match self {
+            Method::Auto => "auto",
+            Method::Picard => "picard",
+            Method::Newton => "newton",
+        })
+    }
+}
+
+/// Why an iteration stopped.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Termination {
+    /// The residual reached the problem's `residual_tol`.
+    Converged,
+    /// The iteration budget ran out while the residual still fell.
+    MaxIter,
+    /// The residual grew: the map is not a contraction here.
+    Diverged,
+    /// No progress (no descent direction, or the residual stopped falling).
+    Stagnated,
+}
 
 /// The iteration one attempt ran.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]

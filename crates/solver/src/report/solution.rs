@@ -2,8 +2,7 @@
 
 use serde::Serialize;
 
-use crate::method::{Attempt, Method};
-use crate::refine::EstimateRule;
+use super::{Attempt, EstimateRule, Method, Rectangle};
 
 /// What [`Solution::force`] is.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
@@ -48,7 +47,7 @@ pub struct Solution {
     /// Node spacing of the grid of this solution.
     pub h: f64,
     /// The computational rectangle solved on (the contact lies strictly inside).
-    pub rectangle: crate::grid::Rectangle,
+    pub rectangle: Rectangle,
     /// Node abscissae.
     pub x: Vec<f64>,
     /// Node ordinates.
@@ -102,6 +101,44 @@ impl Solution {
     /// assert_eq!(sol.pressure_at(3.0, 0.0), 0.0);
     /// ```
     pub fn pressure_at(&self, x: f64, y: f64) -> f64 {
-        crate::grid::bilinear(&self.x, &self.y, self.h, &self.pressure, x, y)
+        bilinear(&self.x, &self.y, self.h, &self.pressure, x, y)
     }
+}
+
+/// Bilinear interpolation of `values` (row-major on nodes `xs x ys`, spacing
+/// `h`) at `(x, y)`: exact at nodes, 0 outside.
+pub(crate) fn bilinear(xs: &[f64], ys: &[f64], h: f64, values: &[f64], x: f64, y: f64) -> f64 {
+    let (nx, ny) = (xs.len(), ys.len());
+    if nx < 2 || ny < 2 || values.len() != nx * ny {
+        return 0.0;
+    }
+    let (fx, fy) = ((x - xs[0]) / h, (y - ys[0]) / h);
+    let tiny = 1e-9;
+    let inside =
+        fx >= -tiny && fy >= -tiny && fx <= (nx - 1) as f64 + tiny && fy <= (ny - 1) as f64 + tiny;
+    if !inside {
+        return 0.0;
+    }
+    let i = (fx.max(0.0).floor() as usize).min(nx - 2);
+    let j = (fy.max(0.0).floor() as usize).min(ny - 2);
+    let (tx, ty) = (
+        (fx - i as f64).clamp(0.0, 1.0),
+        (fy - j as f64).clamp(0.0, 1.0),
+    );
+    let v = |i: usize, j: usize| values[j * nx + i];
+    // The weights 0 and 1 pick a node value exactly.
+    let lerp = |a: f64, b: f64, t: f64| {
+        if t == 0.0 {
+            a
+        } else if t == 1.0 {
+            b
+        } else {
+            a + t * (b - a)
+        }
+    };
+    lerp(
+        lerp(v(i, j), v(i + 1, j), tx),
+        lerp(v(i, j + 1), v(i + 1, j + 1), tx),
+        ty,
+    )
 }
