@@ -14,8 +14,8 @@ use std::sync::{Arc, Mutex, MutexGuard};
 
 use wedgecontact_kernel::wedge::{Face, Wedge, WedgeOptions};
 
-use crate::error::Result;
-use crate::memory::MEMORY_BUDGET;
+use crate::base::error::Result;
+use crate::base::memory::MEMORY_BUDGET;
 use crate::operator::KStarPart;
 use crate::scene::Scene;
 

@@ -27,7 +27,7 @@ use std::cell::Cell;
 use std::str::FromStr;
 
 use crate::equilibrium::GridSolution;
-use crate::error::{Result, SolverError};
+use crate::base::error::{Result, SolverError};
 use crate::grid::{Grid, Rectangle};
 use crate::punch::Profile;
 use crate::refine;

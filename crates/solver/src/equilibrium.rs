@@ -7,7 +7,7 @@
 
 use std::time::Instant;
 
-use crate::error::{Result, SolverError};
+use crate::base::error::{Result, SolverError};
 use crate::grid::Grid;
 use crate::method::{auto, newton, Attempt, Method, Problem, Scheme, Termination};
 use crate::operator::Operator;

@@ -60,7 +60,7 @@ use thiserror::Error;
 use wedgecontact_kernel::Par;
 
 use crate::equilibrium::moments;
-use crate::error::SolverError;
+use crate::base::error::SolverError;
 use crate::grid::Grid;
 use crate::method::{auto, pcg, Control, Method, Problem};
 use crate::operator::Operator;

@@ -4,8 +4,8 @@
 
 use serde::Serialize;
 
-use crate::error::{Result, SolverError};
-use crate::memory;
+use crate::base::error::{Result, SolverError};
+use crate::base::memory;
 use crate::report::solution::bilinear;
 // Plain report data, below every layer; its public path stays here.
 pub use crate::report::Rectangle;

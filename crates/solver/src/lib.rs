@@ -31,16 +31,14 @@
 #![allow(clippy::needless_range_loop)]
 
 pub mod report;
+pub mod base;
 
-pub mod budget;
 pub mod cache;
 pub mod domain;
 pub mod equilibrium;
-pub mod error;
 mod fft;
 pub mod fit;
 pub mod grid;
-pub mod memory;
 pub mod method;
 pub mod operator;
 pub mod punch;
@@ -54,6 +52,7 @@ pub mod units;
 use std::sync::atomic::AtomicBool;
 use std::sync::Arc;
 
+pub use base::{budget, error, memory};
 pub use domain::Domain;
 pub use error::{Result, SolverError};
 pub use grid::Rectangle;

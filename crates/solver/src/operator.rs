@@ -37,10 +37,10 @@ use wedgecontact_kernel::wedge::{ChebyshevTable, KStarGrid, KStarTable, WedgeOpt
 use wedgecontact_kernel::Par;
 
 use crate::cache::KernelCache;
-use crate::error::Result;
+use crate::base::error::Result;
 use crate::fft::{Fft, Work, C64};
 use crate::grid::Grid;
-use crate::memory;
+use crate::base::memory;
 use crate::scene::Scene;
 
 /// The `K_*` part of an operator on one grid, in the frequency domain along
@@ -736,7 +736,7 @@ impl Operator {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::error::SolverError;
+    use crate::base::error::SolverError;
     use wedgecontact_kernel::par::dot;
     use wedgecontact_kernel::wedge::{Face, Wedge};
 

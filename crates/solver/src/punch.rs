@@ -18,7 +18,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::error::{check, Result, SolverError};
+use crate::base::error::{check, Result, SolverError};
 
 /// The shape `f(x, y)` of the punch's base; the JSON form is externally
 /// tagged, e.g. `{"flat_circle": {"radius": 0.3, "x0": 0.0, "y0": 0.0}}`

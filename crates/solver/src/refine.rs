@@ -40,7 +40,7 @@ use std::time::Instant;
 use serde::Serialize;
 
 use crate::equilibrium::{solve_grid, GridSolution, Warm};
-use crate::error::{Result, SolverError};
+use crate::base::error::{Result, SolverError};
 use crate::grid::Grid;
 use crate::scene::{Load, Scene};
 use crate::report::solution::{ForceValue, Solution, Timings};

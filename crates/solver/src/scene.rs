@@ -5,7 +5,7 @@ use std::f64::consts::FRAC_PI_2;
 use wedgecontact_kernel::wedge::{check_wedge, Face};
 use wedgecontact_kernel::KernelError;
 
-use crate::error::{check, Result, SolverError};
+use crate::base::error::{check, Result, SolverError};
 use crate::punch::Profile;
 
 /// How the punch is loaded.

@@ -8,7 +8,7 @@
 
 use wedgecontact_kernel::{wedge::Face, Par};
 
-use crate::error::Result;
+use crate::base::error::Result;
 use crate::scene::Scene;
 use crate::report::solution::Solution;
 use crate::{solve, SolveOptions};

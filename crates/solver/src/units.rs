@@ -29,7 +29,7 @@ use serde::{Deserialize, Serialize};
 use std::f64::consts::{FRAC_PI_2, PI};
 use wedgecontact_kernel::wedge::Face;
 
-use crate::error::{check, Result, SolverError};
+use crate::base::error::{check, Result, SolverError};
 use crate::punch::Profile;
 use crate::scene::{Load, Scene};
 use crate::report::solution::Solution;

@@ -38,7 +38,7 @@
 use super::{
     newton, picard, Attempt, Control, Method, Outcome, Params, Problem, Scheme, Termination,
 };
-use crate::error::{Result, SolverError};
+use crate::base::error::{Result, SolverError};
 
 /// The result of [`solve`]: the converged outcome and every attempt made, in
 /// order (the last one converged).

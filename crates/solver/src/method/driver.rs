@@ -6,7 +6,7 @@
 
 use super::Control;
 use crate::report::Termination;
-use crate::error::Result;
+use crate::base::error::Result;
 
 impl Termination {
     /// The stopping rule shared by the methods, after iteration `it` with
@@ -128,7 +128,7 @@ pub(crate) fn drive<M: Iteration>(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::error::SolverError;
+    use crate::base::error::SolverError;
     use std::cell::Cell;
     use std::sync::atomic::AtomicBool;
     use std::sync::Arc;

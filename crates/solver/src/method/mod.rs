@@ -22,6 +22,8 @@ mod precond;
 pub use driver::Outcome;
 pub use params::{NewtonParams, Params, PicardParams};
 // The report types live below every layer (crate::report); their public paths stay here.
+// The tolerance budget owns it (crate::base::budget); the public path stays here.
+pub use crate::base::budget::RESIDUAL_TOL;
 pub use crate::report::{Attempt, Method, Scheme, Termination};
 
 use serde::{Deserialize, Serialize};
@@ -30,14 +32,9 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::Arc;
 use wedgecontact_kernel::Par;
 
-use crate::error::{Result, SolverError};
+use crate::base::error::{Result, SolverError};
 use crate::operator::Operator;
 
-/// Relative residual of the complementarity problem every result reaches at
-/// least (tighter for very small `tol`: [`crate::budget::residual_tol`]).
-pub const RESIDUAL_TOL: f64 = 1e-10;
-
-// Here rather than beside the enum: parsing fails with a SolverError, a layer above the report.
 impl FromStr for Method {
     type Err = SolverError;
     fn from_str(s: &str) -> Result<Self> {

@@ -45,7 +45,7 @@ use super::auto;
 use super::driver::{drive, Iteration};
 use super::precond::SqrtLaplacian;
 use super::{pcg, pcg_with, Control, NewtonParams, Outcome, Params, Problem};
-use crate::error::Result;
+use crate::base::error::Result;
 
 /// Newton for `prob` from the pressure `q0` (or a cold start): coated for
 /// `A > 0`, the bare active-set method for `A = 0`.

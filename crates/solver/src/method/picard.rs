@@ -5,7 +5,7 @@ use wedgecontact_kernel::Par;
 
 use super::driver::{drive, Iteration};
 use super::{Control, Outcome, PicardParams, Problem};
-use crate::error::Result;
+use crate::base::error::Result;
 
 /// Run Picard from the pressure `q0` (or a cold start) with damping `omega` in (0, 1].
 ///

@@ -77,9 +77,9 @@ pub struct Solution {
     pub estimate_order: f64,
     /// `(h, P)` (`(h, delta)` under force control) of every grid solved, coarse to fine.
     pub levels: Vec<(f64, f64)>,
-    /// Tolerance `K_*` was computed to, relative to `1/(r + x)` ([`crate::budget`]).
+    /// Tolerance `K_*` was computed to, relative to `1/(r + x)` ([`crate::base::budget`]).
     pub kernel_tol: f64,
-    /// Relative residual every iteration reached ([`crate::budget`]).
+    /// Relative residual every iteration reached ([`crate::base::budget`]).
     pub residual_tol: f64,
     /// Time spent in each phase.
     pub timings: Timings,

@@ -48,9 +48,9 @@ pub enum SolverError {
     TooLarge {
         /// Nodes of the grid.
         nodes: usize,
-        /// Bytes the operator would need ([`crate::memory::operator_bytes`]).
+        /// Bytes the operator would need ([`crate::base::memory::operator_bytes`]).
         bytes: usize,
-        /// The budget it exceeds ([`crate::memory::MEMORY_BUDGET`]).
+        /// The budget it exceeds ([`crate::base::memory::MEMORY_BUDGET`]).
         budget: usize,
     },
     /// `tol` cannot be reached within the grid limit or the memory budget,

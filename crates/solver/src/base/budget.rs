@@ -21,7 +21,11 @@
 //! assert!((residual_tol(1e-8) - 1e-11).abs() < 1e-25);
 //! ```
 
-use crate::method::RESIDUAL_TOL;
+/// Relative residual of the complementarity problem every result reaches at
+/// least (tighter for very small `tol`: [`residual_tol`]).
+pub const RESIDUAL_TOL: f64 = 1e-10;
+
+// Here rather than beside the enum: parsing fails with a SolverError, a layer above the report.
 
 /// Loosest kernel tolerance accepted (also the largest `kernel_tol` option).
 pub const KERNEL_TOL_MAX: f64 = 1e-3;
