@@ -28,8 +28,8 @@ use std::str::FromStr;
 
 use crate::equilibrium::GridSolution;
 use crate::base::error::{Result, SolverError};
-use crate::grid::{Grid, Rectangle};
-use crate::punch::Profile;
+use crate::geometry::grid::{Grid, Rectangle};
+use crate::geometry::punch::Profile;
 use crate::refine;
 use crate::scene::{Load, Scene};
 use crate::report::solution::Solution;

@@ -8,7 +8,7 @@
 use std::time::Instant;
 
 use crate::base::error::{Result, SolverError};
-use crate::grid::Grid;
+use crate::geometry::grid::Grid;
 use crate::method::{auto, newton, Attempt, Method, Problem, Scheme, Termination};
 use crate::operator::Operator;
 use crate::scene::{Load, Scene};
@@ -247,7 +247,7 @@ impl Inner<'_> {
                 .scene
                 .punch
                 .as_ref()
-                .is_none_or(|p| matches!(p, crate::punch::Profile::Paraboloid { .. }))
+                .is_none_or(|p| matches!(p, crate::geometry::punch::Profile::Paraboloid { .. }))
     }
 
     /// `delta` with `P(delta) = force` at fixed `gamma`: a root of

@@ -61,7 +61,7 @@ use wedgecontact_kernel::Par;
 
 use crate::equilibrium::moments;
 use crate::base::error::SolverError;
-use crate::grid::Grid;
+use crate::geometry::grid::Grid;
 use crate::method::{auto, pcg, Control, Method, Problem};
 use crate::operator::Operator;
 use crate::refine::{coarsest_h, estimate, Kind};

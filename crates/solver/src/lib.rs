@@ -32,16 +32,15 @@
 
 pub mod report;
 pub mod base;
+pub mod geometry;
 
 pub mod cache;
 pub mod domain;
 pub mod equilibrium;
 mod fft;
 pub mod fit;
-pub mod grid;
 pub mod method;
 pub mod operator;
-pub mod punch;
 pub mod refine;
 pub mod rim;
 pub mod scene;
@@ -53,6 +52,7 @@ use std::sync::atomic::AtomicBool;
 use std::sync::Arc;
 
 pub use base::{budget, error, memory};
+pub use geometry::{grid, punch};
 pub use domain::Domain;
 pub use error::{Result, SolverError};
 pub use grid::Rectangle;

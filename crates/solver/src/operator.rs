@@ -39,7 +39,7 @@ use wedgecontact_kernel::Par;
 use crate::cache::KernelCache;
 use crate::base::error::Result;
 use crate::fft::{Fft, Work, C64};
-use crate::grid::Grid;
+use crate::geometry::grid::Grid;
 use crate::base::memory;
 use crate::scene::Scene;
 
@@ -861,7 +861,7 @@ mod tests {
         scene.lam = f64::INFINITY;
         check_against_dense(&scene, &Grid::new(0.5, 0.25).unwrap(), 1e-13);
         check_against_dense(&scene, &Grid::new(0.5, 1.0 / 3.0).unwrap(), 1e-13);
-        let r = crate::grid::Rectangle {
+        let r = crate::geometry::grid::Rectangle {
             x_lo: -0.25,
             x_hi: 1.0,
             y_half: 0.75,
@@ -905,7 +905,7 @@ mod tests {
         // 65 radii: the proxy applies (degree 32), K_* enters factored.
         let mut scene = Scene::table1(Face::Clamped, 0.0);
         scene.alpha = 1.4;
-        let r = crate::grid::Rectangle {
+        let r = crate::geometry::grid::Rectangle {
             x_lo: -0.25,
             x_hi: 0.25,
             y_half: 1.0 / 32.0,
@@ -923,7 +923,7 @@ mod tests {
         // table: equal but for rounding; the diagonal bit for bit.
         let mut thin = Scene::table1(Face::Sliding, 0.0);
         thin.alpha = 1.2;
-        let off = crate::grid::Rectangle {
+        let off = crate::geometry::grid::Rectangle {
             x_lo: -0.2,
             x_hi: 0.3,
             y_half: 0.25,

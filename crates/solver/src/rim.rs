@@ -33,7 +33,7 @@
 //! order in `A_h / A - 1` only up to that deviation (the estimate still sees
 //! what remains, through the grids' differences).
 
-use crate::grid::Grid;
+use crate::geometry::grid::Grid;
 use crate::scene::{Load, Scene};
 
 /// Why the rim correction does not apply to `scene`, or `Ok` when it does

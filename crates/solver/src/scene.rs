@@ -6,7 +6,7 @@ use wedgecontact_kernel::wedge::{check_wedge, Face};
 use wedgecontact_kernel::KernelError;
 
 use crate::base::error::{check, Result, SolverError};
-use crate::punch::Profile;
+use crate::geometry::punch::Profile;
 
 /// How the punch is loaded.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]

@@ -30,7 +30,7 @@ use std::f64::consts::{FRAC_PI_2, PI};
 use wedgecontact_kernel::wedge::Face;
 
 use crate::base::error::{check, Result, SolverError};
-use crate::punch::Profile;
+use crate::geometry::punch::Profile;
 use crate::scene::{Load, Scene};
 use crate::report::solution::Solution;
 use crate::SolveOptions;

@@ -10,7 +10,7 @@ use realfft::num_complex::Complex;
 use realfft::{RealFftPlanner, RealToComplex};
 use std::sync::Arc;
 
-use crate::grid::Grid;
+use crate::geometry::grid::Grid;
 use crate::operator::chunks;
 use wedgecontact_kernel::Par;
 
