@@ -17,7 +17,7 @@ use wedgecontact_kernel::wedge::{Face, Wedge, WedgeOptions};
 use crate::base::error::Result;
 use crate::base::memory::MEMORY_BUDGET;
 use crate::operator::KStarPart;
-use crate::scene::Scene;
+use crate::model::scene::Scene;
 
 /// Default size limit of a [`KernelCache`] (bytes).
 pub const DEFAULT_LIMIT: usize = 1 << 30;

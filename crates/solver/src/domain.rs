@@ -31,7 +31,7 @@ use crate::base::error::{Result, SolverError};
 use crate::geometry::grid::{Grid, Rectangle};
 use crate::geometry::punch::Profile;
 use crate::refine;
-use crate::scene::{Load, Scene};
+use crate::model::scene::{Load, Scene};
 use crate::report::solution::Solution;
 use crate::SolveOptions;
 

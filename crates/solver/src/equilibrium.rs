@@ -11,7 +11,7 @@ use crate::base::error::{Result, SolverError};
 use crate::geometry::grid::Grid;
 use crate::method::{auto, newton, Attempt, Method, Problem, Scheme, Termination};
 use crate::operator::Operator;
-use crate::scene::{Load, Scene};
+use crate::model::scene::{Load, Scene};
 use crate::report::solution::Timings;
 use crate::SolveOptions;
 

@@ -65,8 +65,8 @@ use crate::geometry::grid::Grid;
 use crate::method::{auto, pcg, Control, Method, Problem};
 use crate::operator::Operator;
 use crate::refine::{coarsest_h, estimate, Kind};
-use crate::scene::{Load, Scene};
-use crate::units::PhysicalScene;
+use crate::model::scene::{Load, Scene};
+use crate::model::units::PhysicalScene;
 
 /// Range `beta` is kept in: outside it `q = (v/A)^(1/beta)` is too steep
 /// (small `beta`) or the coating nearly linear, and the fit says so.

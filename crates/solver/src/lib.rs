@@ -33,6 +33,7 @@
 pub mod report;
 pub mod base;
 pub mod geometry;
+pub mod model;
 
 pub mod cache;
 pub mod domain;
@@ -43,16 +44,14 @@ pub mod method;
 pub mod operator;
 pub mod refine;
 pub mod rim;
-pub mod scene;
-pub mod serde_inf;
 pub mod table1;
-pub mod units;
 
 use std::sync::atomic::AtomicBool;
 use std::sync::Arc;
 
 pub use base::{budget, error, memory};
 pub use geometry::{grid, punch};
+pub use model::{scene, serde_inf, units};
 pub use domain::Domain;
 pub use error::{Result, SolverError};
 pub use grid::Rectangle;

@@ -41,7 +41,7 @@ use crate::base::error::Result;
 use crate::fft::{Fft, Work, C64};
 use crate::geometry::grid::Grid;
 use crate::base::memory;
-use crate::scene::Scene;
+use crate::model::scene::Scene;
 
 /// The `K_*` part of an operator on one grid, in the frequency domain along
 /// y: a pure function of the wedge and the grid, kept in a [`KernelCache`]

@@ -42,7 +42,7 @@ use serde::Serialize;
 use crate::equilibrium::{solve_grid, GridSolution, Warm};
 use crate::base::error::{Result, SolverError};
 use crate::geometry::grid::Grid;
-use crate::scene::{Load, Scene};
+use crate::model::scene::{Load, Scene};
 use crate::report::solution::{ForceValue, Solution, Timings};
 use crate::SolveOptions;
 

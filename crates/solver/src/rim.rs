@@ -34,7 +34,7 @@
 //! what remains, through the grids' differences).
 
 use crate::geometry::grid::Grid;
-use crate::scene::{Load, Scene};
+use crate::model::scene::{Load, Scene};
 
 /// Why the rim correction does not apply to `scene`, or `Ok` when it does
 /// (a bare flat punch without rotation).

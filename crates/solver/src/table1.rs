@@ -9,7 +9,7 @@
 use wedgecontact_kernel::{wedge::Face, Par};
 
 use crate::base::error::Result;
-use crate::scene::Scene;
+use crate::model::scene::Scene;
 use crate::report::solution::Solution;
 use crate::{solve, SolveOptions};
 

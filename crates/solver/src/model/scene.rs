@@ -66,8 +66,8 @@ pub struct Scene {
     /// Poisson ratio.
     pub nu: f64,
     /// `lambda = a / b`: distance of the rectangle's centre from the edge;
-    /// `inf` = half-space (`"inf"` in JSON, see [`crate::serde_inf`]).
-    #[serde(with = "crate::serde_inf")]
+    /// `inf` = half-space (`"inf"` in JSON, see [`crate::model::serde_inf`]).
+    #[serde(with = "crate::model::serde_inf")]
     pub lam: f64,
     /// Half-width `eps = c / b` of the rectangle `S` across the edge.
     pub eps: f64,

@@ -31,7 +31,7 @@ use wedgecontact_kernel::wedge::Face;
 
 use crate::base::error::{check, Result, SolverError};
 use crate::geometry::punch::Profile;
-use crate::scene::{Load, Scene};
+use crate::model::scene::{Load, Scene};
 use crate::report::solution::Solution;
 use crate::SolveOptions;
 
@@ -73,7 +73,7 @@ pub struct PhysicalScene {
     #[serde(
         rename = "R1",
         default,
-        with = "crate::serde_inf::opt",
+        with = "crate::model::serde_inf::opt",
         skip_serializing_if = "Option::is_none"
     )]
     pub r1: Option<f64>,
@@ -82,7 +82,7 @@ pub struct PhysicalScene {
     #[serde(
         rename = "R2",
         default,
-        with = "crate::serde_inf::opt",
+        with = "crate::model::serde_inf::opt",
         skip_serializing_if = "Option::is_none"
     )]
     pub r2: Option<f64>,
@@ -90,7 +90,7 @@ pub struct PhysicalScene {
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub punch: Option<Profile>,
     /// Distance of the punch axis from the edge, m; `inf` = half-space.
-    #[serde(with = "crate::serde_inf")]
+    #[serde(with = "crate::model::serde_inf")]
     pub a: f64,
     /// Coating compliance `A`, m / Pa^beta (default 0: bare wedge).
     #[serde(rename = "A", default)]
@@ -233,7 +233,7 @@ impl PhysicalScene {
     /// The wedge (`face`, `alpha`, `nu`) by the kernel's `check_wedge`, `beta` by [`Scene::validate`].
     pub fn validate(&self) -> Result<()> {
         check("G", self.shear_modulus, "finite and > 0 (Pa)", |v| v > 0.0)?;
-        crate::scene::wedge_ok(self.face, self.alpha, self.nu)?;
+        crate::model::scene::wedge_ok(self.face, self.alpha, self.nu)?;
         check("b", self.b, "finite and > 0 (m)", |v| v > 0.0)?;
         check("c", self.c, "finite and > 0 (m)", |v| v > 0.0)?;
         match (self.r1, self.r2, &self.punch) {
