@@ -35,10 +35,8 @@ pub mod base;
 pub mod geometry;
 pub mod model;
 
-pub mod cache;
 pub mod domain;
 pub mod equilibrium;
-mod fft;
 pub mod fit;
 pub mod method;
 pub mod operator;
@@ -52,6 +50,7 @@ use std::sync::Arc;
 pub use base::{budget, error, memory};
 pub use geometry::{grid, punch};
 pub use model::{scene, serde_inf, units};
+pub use operator::cache;
 pub use domain::Domain;
 pub use error::{Result, SolverError};
 pub use grid::Rectangle;

@@ -3,7 +3,7 @@
 //! operator, the kernel cache and the errors all read the same numbers.
 
 /// Memory one solve may use (bytes): its operator plus the kernel cache it
-/// fills ([`crate::cache::KernelCache`] evicts to stay within it).
+/// fills ([`crate::operator::cache::KernelCache`] evicts to stay within it).
 pub const MEMORY_BUDGET: usize = 4 << 30;
 
 /// Bytes of an operator on `nx x ny` nodes, the largest case (a wedge with
@@ -26,7 +26,7 @@ pub fn operator_bytes(nx: usize, ny: usize) -> usize {
 /// block per frequency along the edge, `nx^2 ny` doubles (the table,
 /// transformed in place). Where the kernel's radial Chebyshev proxy applies
 /// the part is held factored, `O(n^2 ny)` with `n <= 64` Chebyshev radii
-/// (what a [`crate::cache::KernelCache`] then counts); whether it applies is
+/// (what a [`crate::operator::cache::KernelCache`] then counts); whether it applies is
 /// known only once `K_*` is evaluated (near the edge and on sharp wedges the
 /// kernel falls back to the dense table), so the budget keeps this bound.
 pub fn kstar_bytes(nx: usize, ny: usize) -> usize {

@@ -84,6 +84,85 @@ impl Fft {
     }
 }
 
+/// `(dot(t, a), dot(t, b))` in one pass over `t`, bit for bit
+/// [`wedgecontact_kernel::par::dot`]'s
+/// order (four lanes, then the tail): the products' hot loop reads each
+/// block once for the real and imaginary parts and has eight independent sums.
+#[inline]
+pub(crate) fn dot2(t: &[f64], a: &[f64], b: &[f64]) -> (f64, f64) {
+    let n = t.len();
+    debug_assert!(a.len() == n && b.len() == n);
+    let full = n - n % 4;
+    let (mut sa, mut sb) = ([0.0f64; 4], [0.0f64; 4]);
+    for ((x, y), z) in t[..full]
+        .chunks_exact(4)
+        .zip(a[..full].chunks_exact(4))
+        .zip(b[..full].chunks_exact(4))
+    {
+        for l in 0..4 {
+            sa[l] += x[l] * y[l];
+            sb[l] += x[l] * z[l];
+        }
+    }
+    let tail = |v: &[f64]| -> f64 { t[full..].iter().zip(&v[full..]).map(|(x, y)| x * y).sum() };
+    (
+        (sa[0] + sa[1]) + (sa[2] + sa[3]) + tail(a),
+        (sb[0] + sb[1]) + (sb[2] + sb[3]) + tail(b),
+    )
+}
+
+/// The range `klo..khi` of `0..n` holding every `k` with `nonzero(k)`, widened
+/// so that [`dot2`] on it groups the products in the same lanes as on `0..n`:
+/// `klo` a multiple of 4, `khi` a multiple of 4 or `n` (empty: `0..0`).
+pub(crate) fn lanes(n: usize, nonzero: impl Fn(usize) -> bool) -> (usize, usize) {
+    let Some(first) = (0..n).find(|&k| nonzero(k)) else {
+        return (0, 0);
+    };
+    let last = (first..n).rev().find(|&k| nonzero(k)).unwrap_or(first);
+    let full = n - n % 4;
+    let hi = (last + 1).next_multiple_of(4);
+    (first - first % 4, if hi > full { n } else { hi })
+}
+
+/// Run `f(index, chunk)` over `chunk`-sized pieces of `data`, serially or on rayon.
+pub(crate) fn chunks<T, F>(par: Par, data: &mut [T], chunk: usize, f: F)
+where
+    T: Send,
+    F: Fn(usize, &mut [T]) + Sync + Send,
+{
+    match par {
+        Par::Seq => data
+            .chunks_mut(chunk)
+            .enumerate()
+            .for_each(|(i, c)| f(i, c)),
+        Par::Rayon => data
+            .par_chunks_mut(chunk)
+            .enumerate()
+            .for_each(|(i, c)| f(i, c)),
+    }
+}
+
+/// [`chunks`] with FFT work buffers made once per thread (results do not
+/// depend on which thread ran a chunk: `f` overwrites what it reads).
+pub(crate) fn chunks_fft<T, F>(par: Par, fft: &Fft, data: &mut [T], chunk: usize, f: F)
+where
+    T: Send,
+    F: Fn(&mut Work, usize, &mut [T]) + Sync + Send,
+{
+    match par {
+        Par::Seq => {
+            let mut w = fft.work();
+            data.chunks_mut(chunk)
+                .enumerate()
+                .for_each(|(i, c)| f(&mut w, i, c))
+        }
+        Par::Rayon => data
+            .par_chunks_mut(chunk)
+            .enumerate()
+            .for_each_init(|| fft.work(), |w, (i, c)| f(w, i, c)),
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

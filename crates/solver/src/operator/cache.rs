@@ -16,7 +16,7 @@ use wedgecontact_kernel::wedge::{Face, Wedge, WedgeOptions};
 
 use crate::base::error::Result;
 use crate::base::memory::MEMORY_BUDGET;
-use crate::operator::KStarPart;
+use super::kstar::KStarPart;
 use crate::model::scene::Scene;
 
 /// Default size limit of a [`KernelCache`] (bytes).
