@@ -35,6 +35,8 @@
 //! some pressures underflow (`A MIN_POSITIVE^beta` above the residual
 //! tolerance, e.g. `beta = 0.01`) a failure says so.
 
+// In method/ itself so newton.rs, which auto.rs calls, needs nothing from here.
+pub use super::contraction_estimate;
 use super::{
     newton, picard, Attempt, Control, Method, Outcome, Params, Problem, Scheme, Termination,
 };
@@ -57,17 +59,6 @@ impl Choice {
             .last()
             .map_or(Method::Auto, |a| a.method.method())
     }
-}
-
-/// Estimated contraction constant `L` of the undamped Picard map (infinite for `A = 0`).
-pub fn contraction_estimate(prob: &Problem) -> f64 {
-    if prob.compliance <= 0.0 {
-        return f64::INFINITY;
-    }
-    let (a, b0) = (prob.compliance, 1.0 / prob.beta);
-    let gmax = prob.g_max().max(0.0);
-    let dq = b0 * (gmax / a).powf(b0 - 1.0) / a;
-    prob.op.norm_inf() * dq
 }
 
 /// Run `method` (with fallback for [`Method::Auto`]) from the warm start `q0`.

@@ -236,6 +236,17 @@ impl Problem<'_> {
     }
 }
 
+/// Estimated contraction constant `L` of the undamped Picard map (infinite for `A = 0`).
+pub fn contraction_estimate(prob: &Problem) -> f64 {
+    if prob.compliance <= 0.0 {
+        return f64::INFINITY;
+    }
+    let (a, b0) = (prob.compliance, 1.0 / prob.beta);
+    let gmax = prob.g_max().max(0.0);
+    let dq = b0 * (gmax / a).powf(b0 - 1.0) / a;
+    prob.op.norm_inf() * dq
+}
+
 /// Jacobi-preconditioned conjugate gradients for an SPD operator restricted to
 /// the nodes where `mask` is true: solves `M x = b` to `||r|| <= rtol ||b||`.
 /// Returns the iterations used, or `None` if it did not converge.

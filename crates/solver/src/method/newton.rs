@@ -41,7 +41,6 @@
 
 use wedgecontact_kernel::Par;
 
-use super::auto;
 use super::driver::{drive, Iteration};
 use super::precond::SqrtLaplacian;
 use super::{pcg, pcg_with, Control, NewtonParams, Outcome, Params, Problem};
@@ -51,7 +50,7 @@ use crate::base::error::Result;
 /// `A > 0`, the bare active-set method for `A = 0`.
 pub fn run(prob: &Problem, ctl: &Control, params: &Params, q0: Option<&[f64]>) -> Result<Outcome> {
     if prob.compliance > 0.0 {
-        let l = auto::contraction_estimate(prob);
+        let l = super::contraction_estimate(prob);
         let method = Coated {
             prob,
             par: ctl.par,
