@@ -3,7 +3,53 @@
 use serde::{Deserialize, Serialize};
 use std::str::FromStr;
 
-use crate::error::KernelError;
+use crate::error::{check, KernelError, Result};
+
+/// Smallest aperture of Problems A and B (sliding, clamped faces).
+pub const ALPHA_MIN: f64 = 0.05;
+
+/// Smallest aperture of Problem C (free face). Its modes decay like
+/// `e^{-alpha u}` (A and B: `e^{-2 alpha u}`), so C at `alpha` costs what A
+/// and B cost at `alpha / 2`.
+pub const FREE_ALPHA_MIN: f64 = 0.15;
+
+/// Check the wedge parameters `(face, alpha, nu)` that every caller (the
+/// kernel, the solver's scene, the physical units) accepts: `alpha` in
+/// `[ALPHA_MIN, pi]` (sliding, clamped) or `[FREE_ALPHA_MIN, 2 pi)` (free),
+/// `nu` in `(-1, 0.5]`.
+///
+/// ```
+/// use wedgecontact_kernel::wedge::{check_wedge, Face, FREE_ALPHA_MIN};
+/// assert!(check_wedge(Face::Free, FREE_ALPHA_MIN, 0.3).is_ok());
+/// let e = check_wedge(Face::Free, 0.1, 0.3).unwrap_err().to_string();
+/// assert!(e.contains("alpha") && e.contains(&FREE_ALPHA_MIN.to_string()));
+/// ```
+pub fn check_wedge(face: Face, alpha: f64, nu: f64) -> Result<()> {
+    let (lo, max) = (face.min_alpha(), face.max_alpha());
+    // pi is a valid aperture of A and B; 2 pi (a crack) is excluded for C.
+    let (hi_ok, hi, faces) = match face {
+        Face::Sliding | Face::Clamped => (alpha <= max, "pi]", "sliding and clamped faces"),
+        Face::Free => (alpha < max, "2 pi)", "free face"),
+    };
+    if !(alpha.is_finite() && alpha >= lo && hi_ok) {
+        let why = if alpha.is_finite() && alpha > 0.0 && alpha < lo {
+            format!(
+                " (below {lo} rad the kernel quadratures need Bessel orders \
+                 K_(iu) growing like 1 / alpha and a cost growing like alpha^-3: \
+                 not supported)"
+            )
+        } else {
+            String::new()
+        };
+        return Err(KernelError::InvalidInput {
+            name: "alpha",
+            value: alpha,
+            range: format!("in [{lo}, {hi} for the {faces}{why}").into(),
+        });
+    }
+    check("nu", nu, "in (-1, 0.5]", |v| v > -1.0 && v <= 0.5)?;
+    Ok(())
+}
 
 /// Boundary condition on the face `phi = 0` of the wedge.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
@@ -27,12 +73,12 @@ impl Face {
         }
     }
 
-    /// Smallest supported aperture: [`crate::wedge::ALPHA_MIN`] for A and B,
-    /// [`crate::wedge::FREE_ALPHA_MIN`] for C.
+    /// Smallest supported aperture: [`ALPHA_MIN`] for A and B,
+    /// [`FREE_ALPHA_MIN`] for C.
     pub fn min_alpha(self) -> f64 {
         match self {
-            Face::Sliding | Face::Clamped => super::kernel::ALPHA_MIN,
-            Face::Free => super::kernel::FREE_ALPHA_MIN,
+            Face::Sliding | Face::Clamped => ALPHA_MIN,
+            Face::Free => FREE_ALPHA_MIN,
         }
     }
 

@@ -6,10 +6,11 @@ use std::f64::consts::PI;
 use std::sync::{Arc, Mutex};
 
 use super::conical::ConicalPart;
-use super::face::{Face, Mode};
+use super::face::{check_wedge, Face, Mode};
 use super::fredholm::PsiPart;
 use super::proxy;
 use super::sgrid::{bessel_rows, order_budgets, table_plan, RowShared, Rows, SGrid, S_BLOCK};
+use super::table::{ChebyshevTable, KStarGrid, KStarTable};
 use crate::error::{check, KernelError, Result};
 use crate::par::dot;
 use crate::par::{fill, Par};
@@ -604,132 +605,6 @@ fn psi_nodes(rate: f64, tol: f64) -> (usize, f64) {
 
 /// Gauss nodes per unit of `u` in the Psi line.
 const PSI_NODES_PER_UNIT: f64 = 4.0;
-
-/// Smallest aperture of Problems A and B (sliding, clamped faces).
-pub const ALPHA_MIN: f64 = 0.05;
-
-/// Smallest aperture of Problem C (free face). Its modes decay like
-/// `e^{-alpha u}` (A and B: `e^{-2 alpha u}`), so C at `alpha` costs what A
-/// and B cost at `alpha / 2`.
-pub const FREE_ALPHA_MIN: f64 = 0.15;
-
-/// Check the wedge parameters `(face, alpha, nu)` that every caller (the
-/// kernel, the solver's scene, the physical units) accepts: `alpha` in
-/// `[ALPHA_MIN, pi]` (sliding, clamped) or `[FREE_ALPHA_MIN, 2 pi)` (free),
-/// `nu` in `(-1, 0.5]`.
-///
-/// ```
-/// use wedgecontact_kernel::wedge::{check_wedge, Face, FREE_ALPHA_MIN};
-/// assert!(check_wedge(Face::Free, FREE_ALPHA_MIN, 0.3).is_ok());
-/// let e = check_wedge(Face::Free, 0.1, 0.3).unwrap_err().to_string();
-/// assert!(e.contains("alpha") && e.contains(&FREE_ALPHA_MIN.to_string()));
-/// ```
-pub fn check_wedge(face: Face, alpha: f64, nu: f64) -> Result<()> {
-    let (lo, hi_ok, hi, faces) = match face {
-        Face::Sliding | Face::Clamped => {
-            (ALPHA_MIN, alpha <= PI, "pi]", "sliding and clamped faces")
-        }
-        Face::Free => (FREE_ALPHA_MIN, alpha < 2.0 * PI, "2 pi)", "free face"),
-    };
-    if !(alpha.is_finite() && alpha >= lo && hi_ok) {
-        let why = if alpha.is_finite() && alpha > 0.0 && alpha < lo {
-            format!(
-                " (below {lo} rad the kernel quadratures need Bessel orders \
-                 K_(iu) growing like 1 / alpha and a cost growing like alpha^-3: \
-                 not supported)"
-            )
-        } else {
-            String::new()
-        };
-        return Err(KernelError::InvalidInput {
-            name: "alpha",
-            value: alpha,
-            range: format!("in [{lo}, {hi} for the {faces}{why}").into(),
-        });
-    }
-    check("nu", nu, "in (-1, 0.5]", |v| v > -1.0 && v <= 0.5)?;
-    Ok(())
-}
-
-/// `K_*(radii[i], radii[j], dz[l])` for all `i, j, l`.
-#[derive(Debug, Clone, PartialEq)]
-pub struct KStarTable {
-    /// Radial nodes (distances from the edge).
-    pub radii: Vec<f64>,
-    /// Offsets along the edge.
-    pub dz: Vec<f64>,
-    /// Values, index `(i * radii.len() + j) * dz.len() + l`.
-    pub values: Vec<f64>,
-}
-
-/// `K_*` on a grid as [`Wedge::k_star_grid_factored`] computed it.
-#[derive(Debug, Clone, PartialEq)]
-pub enum KStarGrid {
-    /// Every value evaluated directly.
-    Dense(KStarTable),
-    /// The radial Chebyshev proxy, `L D_l L^T` per `dz[l]`.
-    Chebyshev(ChebyshevTable),
-}
-
-/// `K_*(radii[a], radii[b], dz[l]) = sum_pq L_p(radii[a]) D_l[p][q]
-/// L_q(radii[b])`: `D_l` the values at `n` Chebyshev radii, `L` the
-/// barycentric Lagrange basis.
-#[derive(Debug, Clone, PartialEq)]
-pub struct ChebyshevTable {
-    /// Radial nodes of the grid (distances from the edge).
-    pub radii: Vec<f64>,
-    /// Offsets along the edge.
-    pub dz: Vec<f64>,
-    proxy: proxy::Proxy,
-}
-
-impl ChebyshevTable {
-    /// Number `n` of Chebyshev radii.
-    pub fn degree(&self) -> usize {
-        self.proxy.nodes.len()
-    }
-
-    /// The Chebyshev radii.
-    pub fn nodes(&self) -> &[f64] {
-        &self.proxy.nodes
-    }
-
-    /// `L_p(radii[a])` at `a n + p` (a row is exactly a unit vector where
-    /// `radii[a]` is a node).
-    pub fn lagrange(&self) -> &[f64] {
-        &self.proxy.lagrange
-    }
-
-    /// `D_l[p][q] = K_*(nodes[p], nodes[q], dz[l])` at `(p n + q) dz.len() + l`.
-    pub fn values(&self) -> &[f64] {
-        &self.proxy.values
-    }
-
-    /// Add row `a` of the interpolated table, `K_*(radii[a], radii[b], dz[l])`
-    /// at `b dz.len() + l`, to `row` (length `radii.len() dz.len()`, zeroed by
-    /// the caller): bit for bit the values of [`ChebyshevTable::to_table`].
-    pub fn add_row(&self, a: usize, row: &mut [f64]) {
-        assert_eq!(row.len(), self.radii.len() * self.dz.len());
-        self.proxy.add_row(a, row);
-    }
-
-    /// The interpolated table; `Par::Seq` and `Par::Rayon` agree exactly.
-    pub fn to_table(&self, par: Par) -> KStarTable {
-        KStarTable {
-            radii: self.radii.clone(),
-            dz: self.dz.clone(),
-            values: self.proxy.interpolate(par),
-        }
-    }
-}
-
-impl KStarTable {
-    /// `K_*(radii[i], radii[j], dz[l])`.
-    #[inline]
-    pub fn get(&self, i: usize, j: usize, l: usize) -> f64 {
-        self.values[(i * self.radii.len() + j) * self.dz.len() + l]
-    }
-}
 
 #[cfg(test)]
 mod tests {

@@ -11,9 +11,8 @@ mod ktable;
 mod outer;
 mod proxy;
 mod sgrid;
+mod table;
 
-pub use face::Face;
-pub use kernel::{
-    check_wedge, ChebyshevTable, KStarGrid, KStarTable, Wedge, WedgeOptions, ALPHA_MIN,
-    FREE_ALPHA_MIN,
-};
+pub use face::{check_wedge, Face, ALPHA_MIN, FREE_ALPHA_MIN};
+pub use kernel::{Wedge, WedgeOptions};
+pub use table::{ChebyshevTable, KStarGrid, KStarTable};
