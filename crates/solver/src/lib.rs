@@ -30,199 +30,33 @@
 // Index loops mirror the formulas (node p, line i, frequency f).
 #![allow(clippy::needless_range_loop)]
 
-pub mod report;
+// Layers, bottom to top: a file imports only from its own layer's lower files
+// or from layers below (scripts/check_cycles.py checks there is no cycle).
 pub mod base;
-pub mod geometry;
-pub mod model;
-
-pub mod domain;
-pub mod equilibrium;
 pub mod fit;
+pub mod geometry;
 pub mod method;
+pub mod model;
 pub mod operator;
-pub mod refine;
-pub mod rim;
+pub mod report;
+pub mod solving;
 pub mod table1;
 
-use std::sync::atomic::AtomicBool;
-use std::sync::Arc;
-
+// The paths of the flat layout this crate had, kept for users.
 pub use base::{budget, error, memory};
 pub use geometry::{grid, punch};
 pub use model::{scene, serde_inf, units};
 pub use operator::cache;
+pub use report::solution;
+pub use solving::{domain, equilibrium, refine, rim};
+
 pub use domain::Domain;
 pub use error::{Result, SolverError};
 pub use grid::Rectangle;
 pub use method::{Attempt, Method, Scheme, Termination};
 pub use punch::{BoundingBox, Profile};
 pub use refine::{EstimateRule, Kind};
+pub use report::{ForceValue, Solution, Timings};
 pub use scene::{Load, Scene};
-pub use report::{solution, ForceValue, Solution, Timings};
+pub use solving::{curve, solve, SolveOptions};
 pub use wedgecontact_kernel::{wedge::Face, KernelError, Par};
-
-/// Knobs of [`solve`].
-#[derive(Debug, Clone)]
-pub struct SolveOptions {
-    /// Target relative error of `P` when `h` is chosen automatically (default
-    /// 1e-4); it also sets the kernel and iteration tolerances ([`budget`]).
-    pub tol: f64,
-    /// Tolerance of `K_*` relative to `1/(r + x)`, in `(0, 1e-3]`, overriding
-    /// the budget's `tol / 100` ([`budget::kernel_tol`]); for experts.
-    pub kernel_tol: Option<f64>,
-    /// Fixed node spacing, or `None` to refine until the error estimate is below `tol`.
-    pub h: Option<f64>,
-    /// Iteration method (default [`Method::Auto`]).
-    pub method: Method,
-    /// Iteration budget of one method run (default 1000).
-    pub max_iter: usize,
-    /// Thresholds of the methods (default [`method::Params::default`]).
-    pub params: method::Params,
-    /// Parallelism (results are identical for `Seq` and `Rayon`).
-    pub par: Par,
-    /// The computational rectangle (default [`Domain::Auto`]).
-    pub domain: Domain,
-    /// Set to `true` from another thread to stop with [`SolverError::Interrupted`].
-    pub cancel: Option<Arc<AtomicBool>>,
-    /// Wedges and `K_*` tables built so far (default: a fresh, empty cache;
-    /// clones of the options share it, so pass one to reuse across solves).
-    pub cache: cache::KernelCache,
-}
-
-impl Default for SolveOptions {
-    fn default() -> Self {
-        SolveOptions {
-            tol: 1e-4,
-            kernel_tol: None,
-            h: None,
-            method: Method::Auto,
-            max_iter: 1000,
-            params: method::Params::default(),
-            par: Par::Rayon,
-            domain: Domain::Auto,
-            cancel: None,
-            cache: cache::KernelCache::new(),
-        }
-    }
-}
-
-impl SolveOptions {
-    /// The kernel tolerance used: `kernel_tol`, or the budget's share of `tol`.
-    pub fn kernel_tol(&self) -> f64 {
-        self.kernel_tol
-            .unwrap_or_else(|| budget::kernel_tol(self.tol))
-    }
-
-    /// The relative residual every iteration must reach (the budget's share of `tol`).
-    pub fn residual_tol(&self) -> f64 {
-        budget::residual_tol(self.tol)
-    }
-
-    /// The run control of one method run under these options.
-    pub fn control(&self) -> method::Control {
-        method::Control {
-            max_iter: self.max_iter,
-            residual_tol: self.residual_tol(),
-            par: self.par,
-            cancel: self.cancel.clone(),
-        }
-    }
-}
-
-/// Solve the contact problem of `scene`.
-///
-/// Every returned solution has a relative complementarity residual
-/// <= [`SolveOptions::residual_tol`] (at most [`method::RESIDUAL_TOL`]),
-/// checked afresh from the final pressure. With `h: None`, the grid is refined
-/// from the coarsest `h` (1/8 for `eps = 1/2`) until at least three grids are
-/// solved and the estimate of the relative error of `P` ([`refine`]) is below
-/// `tol`; a `tol` no grid within the memory budget can reach fails early with
-/// [`SolverError::Unreachable`], carrying the best solution. With `h: Some(h)`
-/// up to two coarser grids `4 h, 2 h`, none coarser than the refinement's first
-/// grid, give `error_estimate` (NaN when there is none).
-/// The rectangle is chosen as `opts.domain` says ([`domain`]); a solution
-/// is only returned when no boundary node of it carries pressure
-/// ([`SolverError::Domain`] otherwise).
-pub fn solve(scene: &Scene, opts: &SolveOptions) -> Result<Solution> {
-    check(scene, opts)?;
-    domain::solve(scene, opts)
-}
-
-/// Solve `scenes` in order (the points of a force-indentation curve), as
-/// [`solve`] would each. With `warm`, each point's grids start from the
-/// previous point's grids of the same `h` ([`refine::run_from`]): the
-/// iteration starts nearer the solution and, under force control, the outer
-/// solve nearer its `delta`; the results meet the same tolerances as cold
-/// solves. Stops at the first point that fails: the solutions before it and
-/// its error.
-///
-/// ```
-/// use wedgecontact_solver::{curve, Load, Scene, SolveOptions, Face};
-/// let scenes: Vec<Scene> = [0.02, 0.03]
-///     .iter()
-///     .map(|&delta| Scene { load: Load::Displacement { delta, gamma: 0.0 }, ..Scene::table1(Face::Sliding, 0.5) })
-///     .collect();
-/// let opts = SolveOptions { h: Some(0.125), ..Default::default() };
-/// let (sols, err) = curve(&scenes, &opts, true);
-/// assert!(err.is_none() && sols.len() == 2 && sols[1].force > sols[0].force);
-/// ```
-pub fn curve(
-    scenes: &[Scene],
-    opts: &SolveOptions,
-    warm: bool,
-) -> (Vec<Solution>, Option<SolverError>) {
-    let mut sols = Vec::with_capacity(scenes.len());
-    let (mut prev, mut levels) = (Vec::new(), Vec::new());
-    for scene in scenes {
-        let sol = check(scene, opts).and_then(|()| {
-            let start = if warm { prev.as_slice() } else { &[] };
-            domain::solve_from(scene, opts, start, &mut levels)
-        });
-        match sol {
-            Ok(s) => sols.push(s),
-            Err(e) => return (sols, Some(e)),
-        }
-        std::mem::swap(&mut prev, &mut levels);
-    }
-    (sols, None)
-}
-
-/// The input checks of [`solve`].
-fn check(scene: &Scene, opts: &SolveOptions) -> Result<()> {
-    scene.validate()?;
-    error::check("tol", opts.tol, "finite and in (0, 1)", |t| {
-        t > 0.0 && t < 1.0
-    })?;
-    if let Some(k) = opts.kernel_tol {
-        error::check("kernel_tol", k, "finite and in (0, 1e-3]", |t| {
-            t > 0.0 && t <= budget::KERNEL_TOL_MAX
-        })?;
-    }
-    if opts.max_iter == 0 {
-        return Err(SolverError::InvalidInput {
-            name: "max_iter",
-            value: 0.0,
-            range: ">= 1".into(),
-        });
-    }
-    if let Some(h) = opts.h {
-        grid::Grid::new(scene.eps, h)?;
-    }
-    // A flat punch's P converges irregularly unless the rim correction holds
-    // (crate::rim): refuse a tolerance there rather than promise one.
-    if let (Some(p), None) = (&scene.punch, opts.h) {
-        if p.is_flat() {
-            if let Err(why) = rim::applies(scene) {
-                return Err(SolverError::InvalidInput {
-                    name: "tol",
-                    value: opts.tol,
-                    range: format!(
-                        "not available for this flat punch ({why}; its error estimate would be \
-                         unreliable): pass h"
-                    ),
-                });
-            }
-        }
-    }
-    Ok(())
-}

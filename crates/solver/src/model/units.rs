@@ -33,7 +33,6 @@ use crate::base::error::{check, Result, SolverError};
 use crate::geometry::punch::Profile;
 use crate::model::scene::{Load, Scene};
 use crate::report::solution::Solution;
-use crate::SolveOptions;
 
 fn default_face() -> Face {
     Face::Sliding
@@ -426,13 +425,6 @@ impl PhysicalScene {
             pressure_scale: q,
             dimensionless: sol.clone(),
         }
-    }
-
-    /// Convert, solve and convert back.
-    pub fn solve(&self, opts: &SolveOptions) -> Result<PhysicalSolution> {
-        let scene = self.to_scene()?;
-        let sol = crate::solve(&scene, opts)?;
-        Ok(self.solution_to_si(&sol))
     }
 }
 

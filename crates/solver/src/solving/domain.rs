@@ -24,55 +24,18 @@
 //!   naming the side and an `eps` that would hold it.
 
 use std::cell::Cell;
-use std::str::FromStr;
 
-use crate::equilibrium::GridSolution;
 use crate::base::error::{Result, SolverError};
 use crate::geometry::grid::{Grid, Rectangle};
 use crate::geometry::punch::Profile;
-use crate::refine;
 use crate::model::scene::{Load, Scene};
 use crate::report::solution::Solution;
-use crate::SolveOptions;
+use crate::solving::equilibrium::GridSolution;
+use crate::solving::refine;
+use crate::solving::SolveOptions;
 
-/// Which computational rectangle [`crate::solve`] uses.
-///
-/// ```
-/// use wedgecontact_solver::{solve, Domain, Face, Scene, SolveOptions, SolverError};
-/// // Table 1's scene pressed 4 times deeper: the contact reaches |y| = 1.
-/// let mut s = Scene::table1(Face::Sliding, 0.0);
-/// s.load = wedgecontact_solver::Load::Displacement { delta: 0.2, gamma: 0.0 };
-/// let fixed = SolveOptions { h: Some(0.125), domain: Domain::Fixed, ..Default::default() };
-/// assert!(matches!(solve(&s, &fixed), Err(SolverError::Domain { side: "y", .. })));
-/// let auto = SolveOptions { h: Some(0.125), ..Default::default() };
-/// let sol = solve(&s, &auto).unwrap();
-/// assert_eq!(sol.rectangle.y_half, 2.0); // S0 = {g > 0} reaches |y| = 2
-/// ```
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub enum Domain {
-    /// Chosen from the scene: holds `S0 = {g > 0}`, grows when needed (default).
-    #[default]
-    Auto,
-    /// The paper's `S = {|x| <= eps, |y| <= 1}`.
-    Fixed,
-    /// Exactly this rectangle (its sides whole multiples of the grids' `h`).
-    Given(Rectangle),
-}
-
-impl FromStr for Domain {
-    type Err = SolverError;
-    fn from_str(s: &str) -> Result<Domain> {
-        match s {
-            "auto" => Ok(Domain::Auto),
-            "fixed" => Ok(Domain::Fixed),
-            _ => Err(SolverError::InvalidInput {
-                name: "domain",
-                value: f64::NAN,
-                range: format!("one of \"auto\", \"fixed\" (got {s:?})"),
-            }),
-        }
-    }
-}
+// An option of a solve, so it lives with SolveOptions; its public path stays here.
+pub use super::options::Domain;
 
 /// Passes (re-solves on a larger rectangle) allowed under [`Domain::Auto`].
 const MAX_PASSES: usize = 12;

@@ -10,10 +10,10 @@ use std::time::Instant;
 use crate::base::error::{Result, SolverError};
 use crate::geometry::grid::Grid;
 use crate::method::{auto, newton, Attempt, Method, Problem, Scheme, Termination};
-use crate::operator::Operator;
 use crate::model::scene::{Load, Scene};
+use crate::operator::Operator;
 use crate::report::solution::Timings;
-use crate::SolveOptions;
+use crate::solving::SolveOptions;
 
 /// Relative accuracy of `P` (and of the centre, relative to `eps`) under force control.
 const FORCE_TOL: f64 = 1e-9;
@@ -67,7 +67,7 @@ pub struct GridSolution {
     pub solves: usize,
     /// Kernel, assembly and iteration time.
     pub timings: Timings,
-    /// The rim correction `sqrt(A / A_h)` of a flat punch ([`crate::rim`]),
+    /// The rim correction `sqrt(A / A_h)` of a flat punch ([`crate::solving::rim`]),
     /// already applied to `force` (to `delta` under force control); `None`
     /// when it does not apply.
     pub rim_factor: Option<f64>,
@@ -489,7 +489,7 @@ pub fn solve_grid(
     let rim_factor = inner
         .mask
         .as_deref()
-        .and_then(|m| crate::rim::factor(scene, grid, m, &e.q));
+        .and_then(|m| crate::solving::rim::factor(scene, grid, m, &e.q));
     let (force, delta) = match (rim_factor, scene.load) {
         (Some(f), Load::Displacement { .. }) => (e.force * f, delta),
         (Some(f), Load::Force { .. }) => (e.force, delta / f),

@@ -24,7 +24,7 @@
 //!   differences unscaled (the error of `P_k` is at most the swing around it).
 //! * One difference (two grids): `|d_k|`, which bounds the tail for any order `>= 1`.
 //! * A flat punch ([`Kind::Flat`]): the values are the rim-corrected forces of
-//!   [`crate::rim`], first order (theory 1); when a grid's correction does not
+//!   [`crate::solving::rim`], first order (theory 1); when a grid's correction does not
 //!   apply there is no estimate (NaN), and a tolerance cannot be promised.
 //!
 //! The refinement stops at the first grid with at least [`MIN_GRIDS`] grids
@@ -39,12 +39,12 @@ use std::time::Instant;
 
 use serde::Serialize;
 
-use crate::equilibrium::{solve_grid, GridSolution, Warm};
 use crate::base::error::{Result, SolverError};
 use crate::geometry::grid::Grid;
 use crate::model::scene::{Load, Scene};
 use crate::report::solution::{ForceValue, Solution, Timings};
-use crate::SolveOptions;
+use crate::solving::equilibrium::{solve_grid, GridSolution, Warm};
+use crate::solving::SolveOptions;
 
 // Plain report data, below every layer; its public path stays here.
 pub use crate::report::EstimateRule;
@@ -63,7 +63,7 @@ pub enum Kind {
     /// `A > 0`: smooth pressure, `P` converges like `h^2`.
     Coated,
     /// A flat punch: square-root rim on the base's edge; the rim-corrected
-    /// `P` ([`crate::rim`]) converges like `h`.
+    /// `P` ([`crate::solving::rim`]) converges like `h`.
     Flat,
 }
 

@@ -17,7 +17,7 @@
 //! error of constant cells at a square-root rim (measured `-0.11 h / a` for
 //! disks `a = 0.2 .. 0.35`; `a = 0.3`: -2.8e-2, -1.3e-2, -5.5e-3, -3.0e-3,
 //! -1.5e-3 at `h = 1/16 .. 1/256`, ratios 2.2, 2.4, 1.8, 1.95), which the
-//! estimate of [`crate::refine`] brackets with order 1. Flat rectangle
+//! estimate of [`crate::solving::refine`] brackets with order 1. Flat rectangle
 //! `0.2 x 0.3` (no closed form): successive raw differences fall by 2.1, 0.89,
 //! 2.0 from `h = 1/16` to `1/256`, corrected ones by 1.8, 3.3, 1.9, all of one
 //! sign (`P_c` 4.4e-2 .. 2.0e-3 below its order-1 extrapolation; the base's
