@@ -3,7 +3,7 @@
 use serde::{Deserialize, Serialize};
 use std::str::FromStr;
 
-use crate::error::{check, KernelError, Result};
+use crate::error::{check, KernelError};
 
 /// Smallest aperture of Problems A and B (sliding, clamped faces).
 pub const ALPHA_MIN: f64 = 0.05;
@@ -24,7 +24,7 @@ pub const FREE_ALPHA_MIN: f64 = 0.15;
 /// let e = check_wedge(Face::Free, 0.1, 0.3).unwrap_err().to_string();
 /// assert!(e.contains("alpha") && e.contains(&FREE_ALPHA_MIN.to_string()));
 /// ```
-pub fn check_wedge(face: Face, alpha: f64, nu: f64) -> Result<()> {
+pub fn check_wedge(face: Face, alpha: f64, nu: f64) -> crate::error::Result<()> {
     let (lo, max) = (face.min_alpha(), face.max_alpha());
     // pi is a valid aperture of A and B; 2 pi (a crack) is excluded for C.
     let (hi_ok, hi, faces) = match face {

@@ -12,7 +12,7 @@
 //!   converges quadratically) and keeps force control's root finding on `P`
 //!   (to 1e-9) well posed.
 //! * Discretisation: the rest, about 99 % of `tol`; it is what
-//!   [`crate::refine`] estimates and drives below `tol`.
+//!   [`crate::solving::refine`] estimates and drives below `tol`.
 //!
 //! ```
 //! use wedgecontact_solver::budget::{kernel_tol, residual_tol};

@@ -2,8 +2,6 @@
 //! `x_lo <= x <= x_hi, |y| <= y_half` (x measured from `lam`, so radii are
 //! `lam + x`); the paper's `S = {|x| <= eps, |y| <= 1}` is one such rectangle.
 
-use serde::Serialize;
-
 use crate::base::error::{Result, SolverError};
 use crate::base::memory;
 use crate::report::solution::bilinear;

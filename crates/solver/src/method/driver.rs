@@ -5,8 +5,8 @@
 //! [`Termination::judge`] stops it.
 
 use super::Control;
-use crate::report::Termination;
 use crate::base::error::Result;
+use crate::report::Termination;
 
 impl Termination {
     /// The stopping rule shared by the methods, after iteration `it` with

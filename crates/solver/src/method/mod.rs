@@ -26,7 +26,6 @@ pub use params::{NewtonParams, Params, PicardParams};
 pub use crate::base::budget::RESIDUAL_TOL;
 pub use crate::report::{Attempt, Method, Scheme, Termination};
 
-use serde::{Deserialize, Serialize};
 use std::str::FromStr;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::Arc;

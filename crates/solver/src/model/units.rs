@@ -431,6 +431,7 @@ impl PhysicalScene {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::solving::SolveOptions;
     use approx::{assert_abs_diff_eq, assert_relative_eq};
 
     fn sample() -> PhysicalScene {

@@ -14,9 +14,9 @@ use std::sync::{Arc, Mutex, MutexGuard};
 
 use wedgecontact_kernel::wedge::{Face, Wedge, WedgeOptions};
 
+use super::kstar::KStarPart;
 use crate::base::error::Result;
 use crate::base::memory::MEMORY_BUDGET;
-use super::kstar::KStarPart;
 use crate::model::scene::Scene;
 
 /// Default size limit of a [`KernelCache`] (bytes).

@@ -2,9 +2,11 @@
 //! `realfft` (real-to-complex on `rustfft`: SIMD, any length) that owns the
 //! two plans and hands out per-thread work buffers.
 
+use rayon::prelude::*;
 use realfft::num_complex::Complex;
 use realfft::{ComplexToReal, RealFftPlanner, RealToComplex};
 use std::sync::Arc;
+use wedgecontact_kernel::Par;
 
 /// A complex number in f64.
 pub(crate) type C64 = Complex<f64>;

@@ -1,21 +1,17 @@
 //! The influence operator `C` on one grid ([`Operator`]): `C_R` by its 2-D
-//! circulant, `C_*` from a [`KStarPart`] (module docs of [`crate::operator`]).
+//! circulant, `C_*` from its `K_*` part (`kstar.rs`) (module docs of [`crate::operator`]).
 
-use faer::linalg::matmul::matmul;
-use faer::{Accum, MatMut, MatRef};
-use rayon::prelude::*;
 use std::sync::Arc;
 use std::time::Instant;
-use wedgecontact_kernel::wedge::{ChebyshevTable, KStarGrid, KStarTable, WedgeOptions};
+use wedgecontact_kernel::wedge::WedgeOptions;
 use wedgecontact_kernel::Par;
 
 use super::cache::KernelCache;
-use super::fft::{chunks, chunks_fft, lanes};
+use super::fft::{chunks, chunks_fft, dot2, lanes, Fft, C64};
 use super::kstar::{Blocks, KStarPart};
 use crate::base::error::Result;
-use super::fft::{Fft, Work, C64};
-use crate::geometry::grid::Grid;
 use crate::base::memory;
+use crate::geometry::grid::Grid;
 use crate::model::scene::Scene;
 
 /// `Int_{[x1,x2] x [y1,y2]} dx dy / sqrt(x^2 + y^2)` by the antiderivative
@@ -341,6 +337,7 @@ mod tests {
     use super::*;
     use crate::base::error::SolverError;
     use wedgecontact_kernel::par::dot;
+    use wedgecontact_kernel::wedge::KStarGrid;
     use wedgecontact_kernel::wedge::{Face, Wedge};
 
     #[test]

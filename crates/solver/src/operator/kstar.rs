@@ -6,7 +6,7 @@ use rayon::prelude::*;
 use wedgecontact_kernel::wedge::{ChebyshevTable, KStarGrid, KStarTable};
 use wedgecontact_kernel::Par;
 
-use super::fft::{chunks_fft, dot2, Fft, C64};
+use super::fft::{chunks_fft, dot2, Fft, Work};
 use crate::geometry::grid::Grid;
 
 /// The `K_*` part of an operator on one grid, in the frequency domain along
@@ -71,7 +71,13 @@ impl KStarPart {
     }
 
     /// Transform `table` in place into the spectra of `C_R + h^2 K_*` along y.
-    pub(super) fn dense(table: KStarTable, cr: &[f64], grid: &Grid, fy: &Fft, par: Par) -> KStarPart {
+    pub(super) fn dense(
+        table: KStarTable,
+        cr: &[f64],
+        grid: &Grid,
+        fy: &Fft,
+        par: Par,
+    ) -> KStarPart {
         let (nx, ny, h2) = (grid.nx, grid.ny, grid.h * grid.h);
         debug_assert_eq!((table.radii.len(), table.dz.len()), (nx, ny));
         let l = fy.len();
@@ -129,7 +135,13 @@ impl KStarPart {
     /// matrix products (serial each, so the bits do not depend on the
     /// threads); the diagonal is summed in the kernel's order (bit for bit
     /// the dense part's).
-    pub(super) fn low_rank(c: ChebyshevTable, cr: &[f64], grid: &Grid, fy: &Fft, par: Par) -> KStarPart {
+    pub(super) fn low_rank(
+        c: ChebyshevTable,
+        cr: &[f64],
+        grid: &Grid,
+        fy: &Fft,
+        par: Par,
+    ) -> KStarPart {
         let (nx, ny, h2) = (grid.nx, grid.ny, grid.h * grid.h);
         debug_assert_eq!((c.radii.len(), c.dz.len()), (nx, ny));
         let (n, l) = (c.degree(), fy.len());

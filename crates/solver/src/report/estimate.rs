@@ -1,8 +1,8 @@
-//! How an error estimate was formed (the rule of [`crate::refine`]).
+//! How an error estimate was formed (the rule of [`crate::solving::refine`]).
 
 use serde::Serialize;
 
-/// Which branch of the rule produced an estimate ([`crate::refine`] docs).
+/// Which branch of the rule produced an estimate ([`crate::solving::refine`] docs).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "snake_case")]
 pub enum EstimateRule {

@@ -13,7 +13,7 @@ pub enum ForceValue {
     /// extrapolated: the bare `P(h)` is too irregular to extrapolate safely).
     FinestGrid,
     /// A flat punch's finest-grid `P` times the rim correction `sqrt(A / A_h)`
-    /// ([`crate::rim`]): `Int q dS` of the returned pressure divided by that factor.
+    /// ([`crate::solving::rim`]): `Int q dS` of the returned pressure divided by that factor.
     RimCorrected,
 }
 
@@ -68,7 +68,7 @@ pub struct Solution {
     /// Inner solves on the finest grid (more than one under force control).
     pub solves: usize,
     /// Estimated relative error of `P` (of `delta` under force control, where
-    /// `P` is given) from the last grids by the rule of [`crate::refine`];
+    /// `P` is given) from the last grids by the rule of [`crate::solving::refine`];
     /// NaN when no coarser grid fits.
     pub error_estimate: f64,
     /// How `error_estimate` was obtained.

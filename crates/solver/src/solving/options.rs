@@ -12,7 +12,7 @@ use crate::method::{self, Method};
 use crate::operator::cache;
 use crate::report::Rectangle;
 
-/// Knobs of [`solve`].
+/// Knobs of [`crate::solve`].
 #[derive(Debug, Clone)]
 pub struct SolveOptions {
     /// Target relative error of `P` when `h` is chosen automatically (default

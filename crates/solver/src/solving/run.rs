@@ -12,10 +12,10 @@ use crate::report::Solution;
 /// Solve the contact problem of `scene`.
 ///
 /// Every returned solution has a relative complementarity residual
-/// <= [`SolveOptions::residual_tol`] (at most [`method::RESIDUAL_TOL`]),
+/// <= [`SolveOptions::residual_tol`] (at most [`crate::method::RESIDUAL_TOL`]),
 /// checked afresh from the final pressure. With `h: None`, the grid is refined
 /// from the coarsest `h` (1/8 for `eps = 1/2`) until at least three grids are
-/// solved and the estimate of the relative error of `P` ([`refine`]) is below
+/// solved and the estimate of the relative error of `P` ([`crate::refine`]) is below
 /// `tol`; a `tol` no grid within the memory budget can reach fails early with
 /// [`SolverError::Unreachable`], carrying the best solution. With `h: Some(h)`
 /// up to two coarser grids `4 h, 2 h`, none coarser than the refinement's first
@@ -30,7 +30,7 @@ pub fn solve(scene: &Scene, opts: &SolveOptions) -> Result<Solution> {
 
 /// Solve `scenes` in order (the points of a force-indentation curve), as
 /// [`solve`] would each. With `warm`, each point's grids start from the
-/// previous point's grids of the same `h` ([`refine::run_from`]): the
+/// previous point's grids of the same `h` ([`crate::refine::run_from`]): the
 /// iteration starts nearer the solution and, under force control, the outer
 /// solve nearer its `delta`; the results meet the same tolerances as cold
 /// solves. Stops at the first point that fails: the solutions before it and
