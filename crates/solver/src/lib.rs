@@ -30,8 +30,9 @@
 // Index loops mirror the formulas (node p, line i, frequency f).
 #![allow(clippy::needless_range_loop)]
 
-// Layers, bottom to top: a file imports only from its own layer's lower files
-// or from layers below (scripts/check_cycles.py checks there is no cycle).
+// Layers, bottom to top: report, base, geometry, model, operator, method,
+// solving, fit, table1. A file imports only from layers below it and from lower
+// files of its own folder (scripts/check_cycles.py checks there is no cycle).
 pub mod base;
 pub mod fit;
 pub mod geometry;

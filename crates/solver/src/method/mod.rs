@@ -21,9 +21,9 @@ mod precond;
 
 pub use driver::Outcome;
 pub use params::{NewtonParams, Params, PicardParams};
-// The report types live below every layer (crate::report); their public paths stay here.
 // The tolerance budget owns it (crate::base::budget); the public path stays here.
 pub use crate::base::budget::RESIDUAL_TOL;
+// The report types live below every layer (crate::report); their public paths stay here.
 pub use crate::report::{Attempt, Method, Scheme, Termination};
 
 use std::str::FromStr;
@@ -34,6 +34,8 @@ use wedgecontact_kernel::Par;
 use crate::base::error::{Result, SolverError};
 use crate::operator::Operator;
 
+// Here rather than beside the enum (report/attempt.rs): parsing fails with a SolverError,
+// a layer above the report data.
 impl FromStr for Method {
     type Err = SolverError;
     fn from_str(s: &str) -> Result<Self> {
