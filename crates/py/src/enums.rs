@@ -100,13 +100,12 @@ impl PyFace {
 
 #[pymethods]
 impl PyMethod {
-    /// Every name (the CLI's `--method` choices), from the Rust enum's serde names.
+    /// Every name (the CLI's `--method` choices).
     #[classattr]
     fn names() -> Vec<&'static str> {
-        crate::schema::variants_of::<Method>()
-            .into_iter()
-            .map(|(n, _)| n)
-            .collect()
+        [PyMethod::Auto, PyMethod::Picard, PyMethod::Newton]
+            .map(|m| m.value())
+            .to_vec()
     }
 
     /// The serde name: `"auto"`, `"picard"` or `"newton"`.

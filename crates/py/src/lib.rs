@@ -8,6 +8,7 @@ mod convert;
 mod enums;
 mod errors;
 mod fit;
+mod options;
 mod schema;
 mod solver;
 mod units;
@@ -28,7 +29,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<wedge::PyWedge>()?;
     m.add_class::<solver::PyScene>()?;
     m.add_class::<solver::PySolution>()?;
-    m.add_class::<solver::PySolveOptions>()?;
+    m.add_class::<options::PySolveOptions>()?;
     m.add_function(wrap_pyfunction!(solver::py_solve, m)?)?;
     m.add_function(wrap_pyfunction!(solver::py_curve, m)?)?;
     m.add_function(wrap_pyfunction!(solver::py_table1, m)?)?;

@@ -13,14 +13,12 @@ use pyo3::exceptions::{
 use pyo3::prelude::*;
 use pyo3::sync::PyOnceLock;
 use pyo3::types::{PyDict, PyList, PyTuple, PyType};
-use serde::{Deserialize, Serialize};
 use wedgecontact_solver::{
-    curve, solve, table1, Domain, Load, Method, Par, Profile, Scene, Solution, SolveOptions,
-    SolverError,
+    curve, solve, table1, Load, Profile, Scene, Solution, SolveOptions, SolverError,
 };
 
 use crate::convert::{same_len, slice, to_numpy, to_py};
-use crate::enums::{domain_arg, method_arg};
+
 use crate::errors::{
     attempts, convergence_err, domain_err, kernel_err, no_panic, panic_err, tolerance_err,
 };
@@ -125,151 +123,6 @@ where
     }
 }
 
-/// The options of one solve from Python, in their serde form: the fields a
-/// caller sets (`tol, h, method, max_iter, kernel_tol, domain`), each with
-/// its default from [`SolveOptions::default`].
-#[derive(Debug, Clone, Serialize, Deserialize)]
-#[serde(default, deny_unknown_fields)]
-pub struct SolveArgs {
-    /// Target relative error of `P` (see [`SolveOptions::tol`]).
-    pub tol: f64,
-    /// Fixed node spacing, or `None` to refine.
-    pub h: Option<f64>,
-    /// The iteration.
-    pub method: Method,
-    /// Iteration budget of one method run.
-    pub max_iter: usize,
-    /// Tolerance of `K_*`, or `None` for the budget's.
-    pub kernel_tol: Option<f64>,
-    /// `"auto"` or `"fixed"` (see [`Domain`]).
-    pub domain: String,
-}
-
-impl Default for SolveArgs {
-    fn default() -> Self {
-        let d = SolveOptions::default();
-        SolveArgs {
-            tol: d.tol,
-            h: d.h,
-            method: d.method,
-            max_iter: d.max_iter,
-            kernel_tol: d.kernel_tol,
-            domain: "auto".into(),
-        }
-    }
-}
-
-impl SolveArgs {
-    /// From keyword arguments (unknown ones refused, enums as names or values).
-    pub fn from_kwargs(kwargs: Option<&Bound<'_, PyDict>>) -> PyResult<Self> {
-        let py_dict = match kwargs {
-            Some(k) => k.copy()?,
-            None => return Ok(SolveArgs::default()),
-        };
-        // The enums take their pyclass or a name, with errors naming the valid values.
-        let defaults = SolveArgs::default();
-        let mut method = defaults.method;
-        let mut domain = Domain::Auto;
-        if let Some(m) = py_dict.get_item("method")? {
-            method = method_arg(&m)?;
-            py_dict.del_item("method")?;
-        }
-        if let Some(d) = py_dict.get_item("domain")? {
-            domain = domain_arg(&d)?;
-            py_dict.del_item("domain")?;
-        }
-        for key in ["max_iter", "h", "kernel_tol"] {
-            if let Some(v) = py_dict.get_item(key)? {
-                if v.is_none() {
-                    py_dict.del_item(key)?;
-                } else if key == "max_iter" && v.is_instance_of::<pyo3::types::PyBool>() {
-                    return Err(PyTypeError::new_err("max_iter must be an int, got bool"));
-                }
-            }
-        }
-        if let Some(v) = py_dict.get_item("max_iter")? {
-            if let Ok(n) = v.extract::<i64>() {
-                if n < 1 {
-                    return Err(PyValueError::new_err(format!(
-                        "invalid max_iter = {n}: must be >= 1"
-                    )));
-                }
-            }
-        }
-        let mut args: SolveArgs = from_form(py_dict.as_any(), "solve options")?;
-        args.method = method;
-        args.domain = domain_name(domain).into();
-        Ok(args)
-    }
-
-    /// The solver's options (the process's kernel cache, all threads).
-    pub fn options(&self) -> PyResult<SolveOptions> {
-        Ok(SolveOptions {
-            tol: self.tol,
-            kernel_tol: self.kernel_tol,
-            h: self.h,
-            method: self.method,
-            max_iter: self.max_iter,
-            par: Par::Rayon,
-            domain: self
-                .domain
-                .parse::<Domain>()
-                .map_err(|e| PyValueError::new_err(e.to_string()))?,
-            cancel: None,
-            cache: crate::cache::DEFAULT.clone(),
-            ..SolveOptions::default()
-        })
-    }
-}
-
-fn domain_name(d: Domain) -> &'static str {
-    match d {
-        Domain::Auto => "auto",
-        Domain::Fixed => "fixed",
-        // Not reachable from Python (`domain_arg` reads names only).
-        Domain::Given(_) => "given",
-    }
-}
-
-/// The options of a solve (`tol, h, method, max_iter, kernel_tol, domain`)
-/// with the Rust defaults: `SolveOptions().tol` is the default tolerance.
-#[pyclass(name = "SolveOptions", module = "wedgecontact._core", frozen)]
-pub struct PySolveOptions {
-    inner: SolveArgs,
-}
-
-#[pymethods]
-impl PySolveOptions {
-    #[new]
-    #[pyo3(signature = (**kwargs))]
-    fn new(kwargs: Option<&Bound<'_, PyDict>>) -> PyResult<Self> {
-        Ok(PySolveOptions {
-            inner: SolveArgs::from_kwargs(kwargs)?,
-        })
-    }
-
-    /// The option names, in the Rust order.
-    #[classattr]
-    fn fields() -> Vec<&'static str> {
-        fields_of::<SolveArgs>()
-    }
-
-    fn __getattr__<'py>(&self, py: Python<'py>, name: &str) -> PyResult<Bound<'py, PyAny>> {
-        to_form(py, &self.inner)?
-            .get_item(name)?
-            .ok_or_else(|| no_attr("SolveOptions", name))
-    }
-
-    /// The options as a dict (the serde form).
-    fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
-        to_form(py, &self.inner)
-    }
-
-    fn __repr__(&self) -> String {
-        format!("{:?}", self.inner)
-    }
-}
-
 /// An error reading a file as the ValueError `invalid {what}: ...`.
 pub(crate) fn in_file(py: Python<'_>, e: PyErr, what: &str) -> PyErr {
     let msg = e.value(py).to_string();
@@ -280,7 +133,7 @@ pub(crate) fn in_file(py: Python<'_>, e: PyErr, what: &str) -> PyErr {
     PyValueError::new_err(format!("invalid {what}: {msg}"))
 }
 
-fn no_attr(class: &str, name: &str) -> PyErr {
+pub(crate) fn no_attr(class: &str, name: &str) -> PyErr {
     PyAttributeError::new_err(format!("'{class}' object has no attribute '{name}'"))
 }
 
@@ -764,7 +617,7 @@ pub fn py_solve(
     scene: &PyScene,
     options: Option<&Bound<'_, PyDict>>,
 ) -> PyResult<PySolution> {
-    let opts = SolveArgs::from_kwargs(options)?.options()?;
+    let opts = crate::options::from_kwargs(options)?;
     let scene = scene.inner.clone();
     let result = run_cancellable(py, move |cancel| {
         let opts = SolveOptions {
@@ -790,7 +643,7 @@ pub fn py_curve(
     warm: bool,
     options: Option<&Bound<'_, PyDict>>,
 ) -> PyResult<(Vec<PySolution>, Py<PyAny>)> {
-    let opts = SolveArgs::from_kwargs(options)?.options()?;
+    let opts = crate::options::from_kwargs(options)?;
     let scenes: Vec<Scene> = scenes.iter().map(|s| s.inner.clone()).collect();
     let (sols, err) = run_cancellable(py, move |cancel| {
         let opts = SolveOptions {
@@ -818,7 +671,7 @@ pub fn py_table1<'py>(
     py: Python<'py>,
     options: Option<&Bound<'_, PyDict>>,
 ) -> PyResult<Bound<'py, PyList>> {
-    let opts = SolveArgs::from_kwargs(options)?.options()?;
+    let opts = crate::options::from_kwargs(options)?;
     let rows = run_cancellable(py, move |cancel| {
         let opts = SolveOptions {
             cancel: Some(cancel),

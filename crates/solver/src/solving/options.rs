@@ -4,6 +4,7 @@ use std::str::FromStr;
 use std::sync::atomic::AtomicBool;
 use std::sync::Arc;
 
+use serde::{Deserialize, Serialize};
 use wedgecontact_kernel::Par;
 
 use crate::base::budget;
@@ -13,7 +14,19 @@ use crate::operator::cache;
 use crate::report::Rectangle;
 
 /// Knobs of [`crate::solve`].
-#[derive(Debug, Clone)]
+///
+/// Its serde form is the options a caller sets (`tol, kernel_tol, h, method,
+/// max_iter, domain`), each missing one at its default; the Python API and
+/// the CLIs take their options and defaults from it.
+///
+/// ```
+/// use wedgecontact_solver::{Domain, SolveOptions};
+/// let o: SolveOptions = serde_json::from_str(r#"{"h": 0.125, "domain": "fixed"}"#).unwrap();
+/// assert_eq!((o.h, o.domain, o.tol), (Some(0.125), Domain::Fixed, 1e-4));
+/// assert!(serde_json::from_str::<SolveOptions>(r#"{"tolerance": 1}"#).is_err());
+/// ```
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
 pub struct SolveOptions {
     /// Target relative error of `P` when `h` is chosen automatically (default
     /// 1e-4); it also sets the kernel and iteration tolerances ([`budget`]).
@@ -28,15 +41,21 @@ pub struct SolveOptions {
     /// Iteration budget of one method run (default 1000).
     pub max_iter: usize,
     /// Thresholds of the methods (default [`method::Params::default`]).
+    #[serde(skip)]
     pub params: method::Params,
     /// Parallelism (results are identical for `Seq` and `Rayon`).
+    #[serde(skip)]
     pub par: Par,
-    /// The computational rectangle (default [`Domain::Auto`]).
+    /// The computational rectangle (default [`Domain::Auto`]; `"auto"` or
+    /// `"fixed"` in the serde form).
+    #[serde(with = "domain_name")]
     pub domain: Domain,
     /// Set to `true` from another thread to stop with [`SolverError::Interrupted`].
+    #[serde(skip)]
     pub cancel: Option<Arc<AtomicBool>>,
     /// Wedges and `K_*` tables built so far (default: a fresh, empty cache;
     /// clones of the options share it, so pass one to reuse across solves).
+    #[serde(skip)]
     pub cache: cache::KernelCache,
 }
 
@@ -116,5 +135,25 @@ impl FromStr for Domain {
                 range: format!("one of \"auto\", \"fixed\" (got {s:?})"),
             }),
         }
+    }
+}
+
+/// [`Domain`] by name in serde forms: `"auto"`, `"fixed"` (a given rectangle
+/// is written as `"given"` and not read back: it is set in code).
+mod domain_name {
+    use super::Domain;
+    use serde::{Deserialize, Deserializer, Serializer};
+
+    pub fn serialize<S: Serializer>(d: &Domain, s: S) -> Result<S::Ok, S::Error> {
+        s.serialize_str(match d {
+            Domain::Auto => "auto",
+            Domain::Fixed => "fixed",
+            Domain::Given(_) => "given",
+        })
+    }
+
+    pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<Domain, D::Error> {
+        let name = String::deserialize(d)?;
+        name.parse().map_err(serde::de::Error::custom)
     }
 }
