@@ -7,8 +7,7 @@ use pyo3::types::PyDict;
 use wedgecontact_solver::{Par, SolveOptions};
 
 use crate::enums::{domain_arg, method_arg};
-use crate::schema::{fields_of, from_form, to_form};
-use crate::solver::no_attr;
+use crate::schema::{fields_of, from_form, no_attr, to_form};
 
 /// `SolveOptions` from keyword arguments (unknown ones refused; the enums as
 /// their pyclass or name; `None` for a default), on all threads with the

@@ -263,3 +263,10 @@ pub fn unexpected(class: &str, key: &str, known: &[&str]) -> PyErr {
         known.join(", ")
     ))
 }
+
+/// The AttributeError of a name that is no field.
+pub fn no_attr(class: &str, name: &str) -> PyErr {
+    pyo3::exceptions::PyAttributeError::new_err(format!(
+        "'{class}' object has no attribute '{name}'"
+    ))
+}

@@ -7,9 +7,7 @@ use std::sync::Arc;
 use std::time::Duration;
 
 use numpy::{PyArray1, PyArrayMethods, PyReadonlyArray1, ToPyArray};
-use pyo3::exceptions::{
-    PyAttributeError, PyKeyboardInterrupt, PyRuntimeError, PyTypeError, PyValueError,
-};
+use pyo3::exceptions::{PyKeyboardInterrupt, PyRuntimeError, PyTypeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::sync::PyOnceLock;
 use pyo3::types::{PyDict, PyList, PyTuple, PyType};
@@ -22,7 +20,7 @@ use crate::convert::{same_len, slice, to_numpy, to_py};
 use crate::errors::{
     attempts, convergence_err, domain_err, kernel_err, no_panic, panic_err, tolerance_err,
 };
-use crate::schema::{fields_of, from_form, to_form, unexpected, variants_of};
+use crate::schema::{fields_of, from_form, no_attr, to_form, unexpected, variants_of};
 
 /// How often the calling thread wakes to check for Ctrl-C while a solve runs.
 const POLL: Duration = Duration::from_millis(50);
@@ -131,10 +129,6 @@ pub(crate) fn in_file(py: Python<'_>, e: PyErr, what: &str) -> PyErr {
         .or_else(|| msg.strip_prefix("invalid physical scene: "))
         .unwrap_or(&msg);
     PyValueError::new_err(format!("invalid {what}: {msg}"))
-}
-
-pub(crate) fn no_attr(class: &str, name: &str) -> PyErr {
-    PyAttributeError::new_err(format!("'{class}' object has no attribute '{name}'"))
 }
 
 /// The flat Python form of a scene: `Scene`'s serde fields with the fields
