@@ -22,8 +22,12 @@ grid, the turning band x ~ nu, tiny x at large nu, x >> nu, and random points;
 plus x below 1e-10 down to 5e-324.
 
 Usage: python3 scripts/gen_bessel_reference.py
-       python3 scripts/gen_bessel_reference.py --dense 20000 --seed 7 --out /tmp/dense.csv
-           (random points for crates/kernel/tests/bessel_dense.rs, not committed)
+       python3 scripts/gen_bessel_reference.py --dense 4000 --seed 7 \
+           --out crates/kernel/tests/data/bessel_dense.csv
+           (the committed dense table of crates/kernel/tests/bessel_dense.rs and
+           bessel_saddle.rs, run by default)
+       python3 scripts/gen_bessel_reference.py --dense 60000 --seed 7 --out /tmp/dense.csv
+           (a larger one for their ignored variants, BESSEL_DENSE_CSV, not committed)
 """
 
 import argparse

@@ -1,4 +1,11 @@
-//! Optional dense check of `K_{i nu}(x)` against an uncommitted Arb table.
+//! Dense check of `K_{i nu}(x)` against Arb (python-flint) tables of random
+//! points, by default the committed `data/bessel_dense.csv` (4 000 points):
+//!
+//! ```text
+//! python3 scripts/gen_bessel_reference.py --dense 4000 --seed 7 --out crates/kernel/tests/data/bessel_dense.csv
+//! ```
+//!
+//! and optionally a larger uncommitted one:
 //!
 //! ```text
 //! python3 scripts/gen_bessel_reference.py --dense 60000 --seed 7 --out /tmp/dense.csv
@@ -42,13 +49,8 @@ fn region(nu: f64, x: f64) -> usize {
     }
 }
 
-#[test]
-#[ignore = "needs BESSEL_DENSE_CSV"]
-fn dense_table() {
-    let Ok(path) = std::env::var("BESSEL_DENSE_CSV") else {
-        return;
-    };
-    let text = std::fs::read_to_string(path).unwrap();
+/// Checks every row of a table against the target; prints the error by region.
+fn check(text: &str) {
     let mut worst: Vec<(f64, f64, f64)> = Vec::new();
     // Max error per region, for nu, x <= 600 (the former range) and beyond.
     let mut by_region = [[0.0f64; 4]; 2];
@@ -88,4 +90,20 @@ fn dense_table() {
     println!("{} rows; over {TARGET:e}: {over}", worst.len());
     assert!(!worst.is_empty(), "empty table");
     assert_eq!(over, 0);
+}
+
+#[test]
+fn committed_dense_table() {
+    let text = include_str!("data/bessel_dense.csv");
+    assert!(text.lines().count() > 3000);
+    check(text);
+}
+
+#[test]
+#[ignore = "needs BESSEL_DENSE_CSV"]
+fn dense_table() {
+    let Ok(path) = std::env::var("BESSEL_DENSE_CSV") else {
+        return;
+    };
+    check(&std::fs::read_to_string(path).unwrap());
 }

@@ -1,5 +1,6 @@
 //! The saddle region (`Region::Saddle`: `x < nu`, `Phi >= PHI_SADDLE`) on its
-//! own, against the committed Arb table and, optionally, the dense one:
+//! own, against the committed Arb tables (the reference one and the smaller
+//! dense one, `data/bessel_dense.csv`) and, optionally, a larger dense one:
 //!
 //! ```text
 //! BESSEL_DENSE_CSV=/tmp/dense.csv cargo test --test bessel_saddle -- --ignored --nocapture
@@ -52,6 +53,14 @@ fn saddle_region_on_committed_table() {
     let (n, e, nu, x) = saddle_errors(include_str!("data/bessel_reference.csv"));
     println!("saddle: {n} points, max error {e:.3e} at nu = {nu}, x = {x}");
     assert!(n >= 100, "only {n} saddle rows");
+    assert!(e <= SADDLE_BOUND, "{e:e} at nu = {nu}, x = {x}");
+}
+
+#[test]
+fn saddle_region_on_committed_dense_table() {
+    let (n, e, nu, x) = saddle_errors(include_str!("data/bessel_dense.csv"));
+    println!("saddle: {n} points, max error {e:.3e} at nu = {nu}, x = {x}");
+    assert!(n >= 300, "only {n} saddle rows");
     assert!(e <= SADDLE_BOUND, "{e:e} at nu = {nu}, x = {x}");
 }
 

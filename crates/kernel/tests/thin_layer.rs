@@ -195,6 +195,19 @@ fn compressible_layer_meets_the_plane_strain_wedge_at_nu_zero() {
     assert!(e16.abs() < 3e-4, "{e16:e}");
 }
 
+#[test]
+fn computed_ratio_meets_the_layer_closed_form_at_alpha_0_2() {
+    // The smaller variant of the ignored test below, run by default: at
+    // alpha = 0.2 only (the Bessel rows at 0.1 cost 5x). Measured
+    // M0 / alpha - c = 0.0818 against the closed form's 0.0813 (0.6 %).
+    let nu = 0.3;
+    let alpha = 0.2;
+    let g = moment(&wedge(alpha, nu), 0.02, 16.0) / alpha - c_layer(nu);
+    let predicted = exact_m(alpha, nu) / alpha - c_layer(nu);
+    eprintln!("M0 / alpha - c: {g:.5} (alpha 0.2) against {predicted:.5}");
+    assert!((g / predicted - 1.0).abs() < 0.012, "{g} vs {predicted}");
+}
+
 /// About 80 s (the Bessel rows at `alpha = 0.1` cost 5x those at 0.2):
 /// `cargo test --workspace --profile test --test thin_layer -- --ignored`.
 #[test]
