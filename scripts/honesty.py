@@ -13,13 +13,24 @@ relative error of the returned ``P`` against the scene's reference. The goal:
 ``actual <= tol`` in every case and ``estimate >= actual / 2``. A
 ``ToleranceError`` (tol out of reach) is reported with its ``best`` solution.
 
-References (``refs``): a fixed-``h`` solve at ``h = 1/FINEST`` (``kernel_tol
-= 1e-10``; ``--finest``, default 128, 256 where affordable) gives ``P`` on
-``4h, 2h, h``; the reference is the Richardson extrapolation of the last two
-with the theoretical order (1.5 bare, 2 coated), and its uncertainty is taken
-as the size of that correction (reported per case: a case is only conclusive
-where it is well below ``tol``). They are cached in ``docs/study/honesty_refs.json`` (committed:
-tests and CI read them and need not recompute them).
+References, independent of the estimator under test:
+
+* closed forms where there is one (``EXACT``: Hertz, Boussinesq, Love; under
+  force control the value compared is ``delta``), with uncertainty 0 or, for a
+  coating too stiff to matter, the bound ``1.5 A q_max^beta / delta`` of its
+  effect on ``P``;
+* otherwise (``refs``) a fixed-``h`` solve at ``h = 1/FINEST`` (``kernel_tol =
+  1e-10``; ``--finest``, default 128, 256 where affordable) giving the values on
+  ``4h, 2h, h``. No order is assumed: with same-sign differences shrinking at
+  least twofold (any order >= 1) the limit lies between the finest value and
+  the finest value plus its last difference, so the reference is the midpoint
+  and its uncertainty half that difference; otherwise the value of the finest
+  grid with the larger difference as uncertainty.
+
+A row is conclusive only where the reference's finest grid is finer than the
+grid the solve stopped on and its uncertainty is below ``actual / 2`` or
+``tol / 10``; others are marked. Grid references are cached in
+``docs/study/honesty_refs.json`` (committed: tests and CI read them).
 """
 
 from __future__ import annotations
@@ -68,6 +79,21 @@ SCENES: Dict[str, Dict[str, Any]] = {
     "A bare 60deg lam 0.55": dict(
         face="sliding", compliance=0.0, alpha=PI / 3, lam=0.55, delta=0.03
     ),
+    # half-space paraboloids against Hertz: a resolved and a small contact, coatings
+    # too stiff to matter, and force control (the value compared is then delta)
+    "half-space Hertz 0.08": dict(lam=INF, compliance=0.0, a0=0.3, b0=0.3, delta=0.08),
+    "half-space Hertz small 0.02": dict(lam=INF, compliance=0.0, a0=0.3, b0=0.3, delta=0.02),
+    "half-space stiff 1e-300": dict(lam=INF, compliance=1e-300, a0=0.3, b0=0.3, delta=0.08),
+    "half-space stiff 1e-9": dict(lam=INF, compliance=1e-9, a0=0.3, b0=0.3, delta=0.08),
+    # the coating from too stiff to matter to smooth (refs on finer half-space grids)
+    **{
+        f"half-space A {a:g}": dict(lam=INF, compliance=a, a0=0.3, b0=0.3, delta=0.08)
+        for a in (1e-6, 1e-3, 1e-2, 0.1, 1.0)
+    },
+    "half-space Hertz force 0.01": dict(lam=INF, compliance=0.0, a0=0.3, b0=0.3, force=0.01),
+    "half-space flat circle 0.3 force": dict(
+        lam=INF, compliance=0.0, force=0.01, punch={"flat_circle": {"radius": 0.3}}
+    ),
     # punch shapes (``punch`` in Punch.from_dict form); flat ones are rim-corrected
     # and first order, so they get the looser FLAT_TOLS
     "half-space flat circle 0.3": dict(
@@ -79,10 +105,39 @@ SCENES: Dict[str, Dict[str, Any]] = {
     ),
 }
 
-# Closed-form references on the half-space (E* = 1/pi): Boussinesq, Love / Sneddon.
+
+def _hertz_p(delta: float, a0: float = 0.3) -> float:
+    """Hertz on the half-space, E* = 1/pi, R = 1/(2 a0): P = 4/(3 pi) sqrt(R) delta^1.5."""
+    return 4 / (3 * PI) * math.sqrt(1 / (2 * a0)) * delta**1.5
+
+
+def _hertz_delta(force: float, a0: float = 0.3) -> float:
+    return (3 * PI * force / (4 * math.sqrt(1 / (2 * a0)))) ** (2 / 3)
+
+
+def _stiff_unc(compliance: float, beta: float, delta: float) -> float:
+    """Bound of a stiff coating's effect on Hertz's P: the coating adds at most
+    A q_max^beta to the displacement, q_max = (2/pi) sqrt(delta) / R (Hertz)."""
+    q_max = 2 / PI * math.sqrt(0.6 * delta)
+    return 1.5 * compliance * q_max**beta / delta
+
+
+# Closed-form references on the half-space (E* = 1/pi): (label, value, uncertainty,
+# quantity compared: "P" under displacement control, "delta" under force control).
 EXACT: Dict[str, Any] = {
-    "half-space flat circle 0.3": ("Boussinesq 2 a delta / pi", 2 * 0.3 * 0.05 / PI),
-    "half-space cone 0.2": ("Love 2 delta^2 / (pi^2 k)", 2 * 0.1**2 / (PI**2 * 0.2)),
+    "half-space Hertz 0.08": ("Hertz 4/(3 pi) sqrt(R) delta^1.5", _hertz_p(0.08), 0.0, "P"),
+    "half-space Hertz small 0.02": ("Hertz", _hertz_p(0.02), 0.0, "P"),
+    "half-space stiff 1e-300": ("Hertz", _hertz_p(0.08), _stiff_unc(1e-300, 0.4, 0.08), "P"),
+    "half-space stiff 1e-9": ("Hertz", _hertz_p(0.08), _stiff_unc(1e-9, 0.4, 0.08), "P"),
+    "half-space Hertz force 0.01": (
+        "Hertz delta = (3 pi P / (4 sqrt R))^(2/3)",
+        _hertz_delta(0.01),
+        0.0,
+        "delta",
+    ),
+    "half-space flat circle 0.3 force": ("Boussinesq delta = pi P / (2 a)", PI * 0.01 / 0.6, 0.0, "delta"),
+    "half-space flat circle 0.3": ("Boussinesq 2 a delta / pi", 2 * 0.3 * 0.05 / PI, 0.0, "P"),
+    "half-space cone 0.2": ("Love 2 delta^2 / (pi^2 k)", 2 * 0.1**2 / (PI**2 * 0.2), 0.0, "P"),
 }
 
 
@@ -103,31 +158,52 @@ def scene_of(name: str) -> wc.Scene:
 
 
 def _load_refs() -> Dict[str, Any]:
-    if REFS.exists():
-        return dict(json.loads(REFS.read_text()))
-    return {}
+    refs: Dict[str, Any] = dict(json.loads(REFS.read_text())) if REFS.exists() else {}
+    for name in EXACT:  # closed forms are not cached: always the formula
+        refs[name] = reference(name, 0)
+    for r in refs.values():  # grid references: always the rule of from_levels
+        if "levels" in r:
+            r["force"], r["uncertainty"] = from_levels(r["levels"])
+            r.pop("order", None)
+    return refs
+
+
+def from_levels(levels: List[List[float]]) -> Tuple[float, float]:
+    """Reference value and relative uncertainty from a grid sequence, no order
+    assumed: with same-sign differences shrinking at least twofold (order >= 1),
+    the limit lies within the last difference beyond the finest value."""
+    v = [lv[1] for lv in levels]
+    d1, d2 = v[-2] - v[-3], v[-1] - v[-2]
+    if d1 * d2 > 0 and abs(d2) <= abs(d1) / 2:
+        ref, unc = v[-1] + d2 / 2, abs(d2) / 2
+    else:
+        ref, unc = v[-1], max(abs(d1), abs(d2))
+    return ref, unc / abs(ref)
 
 
 def reference(name: str, finest: int) -> Dict[str, Any]:
-    """P on h = 4/finest, 2/finest, 1/finest and the extrapolated reference with its
-    uncertainty, or the closed form where there is one."""
+    """Values on h = 4/finest, 2/finest, 1/finest and the reference with its
+    uncertainty (``from_levels``), or the closed form where there is one."""
     if name in EXACT:
-        label, force = EXACT[name]
-        return {"scene": SCENES[name], "closed_form": label, "force": force, "uncertainty": 0.0}
+        label, value, unc, quantity = EXACT[name]
+        return {
+            "scene": SCENES[name],
+            "closed_form": label,
+            "force": value,
+            "uncertainty": unc,
+            "quantity": quantity,
+        }
     scene = scene_of(name)
     t0 = time.perf_counter()
     sol = wc.solve(scene, h=1 / finest, kernel_tol=1e-10)
     levels = [list(lv) for lv in sol.levels]
-    # rim-corrected flat punches converge at first order (wedgecontact_solver::rim)
-    p = 1.0 if is_flat(name) else 1.5 if scene.compliance == 0 else 2.0
-    (_, p1), (_, p2) = levels[-2], levels[-1]
-    correction = (p2 - p1) / (2**p - 1)
+    force, unc = from_levels(levels)
     return {
         "scene": SCENES[name],
         "levels": levels,
-        "order": p,
-        "force": p2 + correction,
-        "uncertainty": abs(correction) / abs(p2 + correction),
+        "force": force,
+        "uncertainty": unc,
+        "quantity": "P",
         "seconds": time.perf_counter() - t0,
     }
 
@@ -156,10 +232,14 @@ def case(name: str, tol: float, ref: Dict[str, Any]) -> Dict[str, Any]:
         sol = e.best
         row["outcome"] = "ToleranceError"
     row["seconds"] = time.perf_counter() - t0
-    actual = abs(sol.force / ref["force"] - 1.0)
+    value = sol.delta if ref.get("quantity") == "delta" else sol.force
+    actual = abs(value / ref["force"] - 1.0)
+    ref_h = ref["levels"][-1][0] if "levels" in ref else 0.0
     row.update(
         h=sol.h,
-        force=sol.force,
+        quantity=ref.get("quantity", "P"),
+        value=value,
+        ref_h=ref_h,
         estimate=sol.error_estimate,
         rule=sol.estimate_rule,
         order=sol.estimate_order,
@@ -168,9 +248,12 @@ def case(name: str, tol: float, ref: Dict[str, Any]) -> Dict[str, Any]:
         actual_over_tol=actual / tol,
         estimate_over_actual=sol.error_estimate / actual if actual > 0 else math.inf,
     )
-    row["ok"] = bool(
-        row["outcome"] == "solved" and actual <= tol and sol.error_estimate >= actual / 2
+    # conclusive: a reference on a finer grid than the solve's, and good to well
+    # below what it measures
+    row["conclusive"] = bool(
+        ref_h < sol.h * (1 - 1e-9) and ref["uncertainty"] <= max(actual / 2, tol / 10)
     )
+    row["ok"] = bool(row["outcome"] == "solved" and actual <= tol and sol.error_estimate >= actual)
     return row
 
 
@@ -182,39 +265,47 @@ def _fmt(v: float) -> str:
 
 def markdown(rows: List[Dict[str, Any]], refs: Dict[str, Any]) -> str:
     solved = [r for r in rows if r["outcome"] == "solved"]
-    worst_at = max((r["actual_over_tol"] for r in solved), default=math.nan)
-    worst_ea = min((r["estimate_over_actual"] for r in solved), default=math.nan)
+    conclusive = [r for r in solved if r["conclusive"]]
+    worst_at = max((r["actual_over_tol"] for r in conclusive), default=math.nan)
+    worst_ea = min((r["estimate_over_actual"] for r in conclusive), default=math.nan)
+    worst_all = min((r["estimate_over_actual"] for r in solved), default=math.nan)
     lines = [
         "# Honesty of the error estimate",
         "",
         "Written by `python3 scripts/honesty.py run` (no hand-edited numbers). Each",
         "scene (Table 1 defaults unless stated) is solved with `wc.solve(scene, tol=tol)`;",
-        "`actual` is the relative error of the returned `P` against a reference from",
-        "grids down to h = 1/128 (Richardson with the theoretical order; `ref unc.` is",
-        "the size of that correction, relative), or the closed form on the half-space",
-        "(`ref unc.` 0). Flat punches (rim-corrected `P`, first order) use tol 1e-2,",
-        "3e-3, 1e-3. Goal: actual/tol <= 1 and estimate/actual >= 0.5.",
+        "`actual` is the relative error of the returned `P` (of `delta` under force",
+        "control, column `of`) against a reference independent of the estimator: a closed",
+        "form (Hertz, Boussinesq, Love; `ref h` -), or grids down to `ref h` with no order",
+        "assumed (the limit within the last difference beyond the finest value; `ref unc.`",
+        "is half that difference, relative). Flat punches (rim-corrected `P`, first order)",
+        "use tol 1e-2, 3e-3, 1e-3. Goal: actual/tol <= 1 and estimate/actual >= 1.",
         "",
-        f"Cases: {len(rows)}, solved: {len(solved)}, meeting both goals: "
-        f"{sum(r['ok'] for r in rows)}. Worst actual/tol {_fmt(worst_at)}, "
-        f"worst estimate/actual {_fmt(worst_ea)}.",
+        f"Cases: {len(rows)}, solved: {len(solved)}, conclusive (reference finer than the",
+        "solve's grid and good to max(actual/2, tol/10)): "
+        f"{len(conclusive)}, meeting both goals: {sum(r['ok'] for r in rows)} of all. "
+        f"Conclusive rows: worst actual/tol {_fmt(worst_at)}, worst estimate/actual "
+        f"{_fmt(worst_ea)} (all solved rows: {_fmt(worst_all)}).",
         "",
-        "| scene | tol | outcome | h | actual/tol | estimate/actual | rule | ref unc. | s |",
-        "|---|---|---|---|---|---|---|---|---|",
+        "| scene | of | tol | outcome | h | ref h | actual/tol | estimate/actual | rule | order | ref unc. | s |",
+        "|---|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     for r in rows:
-        mark = " *" if r["ref_uncertainty"] > r["tol"] / 10 else ""
+        mark = "" if r["conclusive"] else " *"
+        ref_h = f"1/{round(1 / r['ref_h'])}" if r["ref_h"] > 0 else "-"
         lines.append(
-            f"| {r['scene']} | {r['tol']:.0e} | {r['outcome']} | 1/{round(1 / r['h'])} | "
+            f"| {r['scene']} | {r['quantity']} | {r['tol']:.0e} | {r['outcome']} | "
+            f"1/{round(1 / r['h'])} | {ref_h} | "
             f"{_fmt(r['actual_over_tol'])}{mark} | {_fmt(r['estimate_over_actual'])} | {r['rule']} | "
-            f"{r['ref_uncertainty']:.0e} | {r['seconds']:.1f} |"
+            f"{_fmt(r['order'])} | {r['ref_uncertainty']:.0e} | {r['seconds']:.1f} |"
         )
     lines += [
         "",
-        "`*`: the reference's uncertainty exceeds tol/10, so the ratios are indicative only",
-        "(grids finer than 1/128 took minutes per scene on the shared machine). A",
-        "ToleranceError row reports the error's `best` solution: tol was out of reach of",
-        "the 4 GiB budget at the theoretical rate, and the solve stopped there.",
+        "`*`: not conclusive: the reference's grid is not finer than the solve's, or its",
+        "uncertainty exceeds both actual/2 and tol/10, so the ratios are indicative only",
+        "(grids finer than 1/256 are out of reach for the wedge scenes on the shared",
+        "machine). A ToleranceError row reports the error's `best` solution: tol was out of",
+        "reach of the 4 GiB budget even at the fastest rate the sequence showed.",
         "",
         "Scenes:",
         "",
@@ -223,7 +314,8 @@ def markdown(rows: List[Dict[str, Any]], refs: Dict[str, Any]) -> str:
         if name in refs:
             r = refs[name]
             src = r.get("closed_form") or f"h = 1/{round(1 / r['levels'][-1][0])}"
-            lines.append(f"- {name}: `{kw}`; reference P = {r['force']:.8g} from {src}")
+            q = r.get("quantity", "P")
+            lines.append(f"- {name}: `{kw}`; reference {q} = {r['force']:.8g} from {src}")
     return "\n".join(lines) + "\n"
 
 
@@ -235,7 +327,7 @@ def cmd_run(only: List[str], finest: int, tols: List[float]) -> None:
     if missing:
         sys.exit(f"no reference for {missing}: run `python3 scripts/honesty.py refs` first")
     old = json.loads(OUT_JSON.read_text()) if OUT_JSON.exists() else []
-    done = {(r["scene"], r["tol"]): r for r in old if r["scene"] in SCENES}
+    done = {(r["scene"], r["tol"]): r for r in old if r["scene"] in SCENES and "conclusive" in r}
     for name in names:
         for tol in tols or tols_of(name):
             r = case(name, tol, refs[name])

@@ -277,8 +277,12 @@ class Solution:
     attempts : list of Attempt, every method run on the finest grid, as data
         (method, termination, iterations, residual, contraction L, h).
     solves : int, inner solves on the finest grid (more than one under force control).
-    error_estimate : float, estimated relative error of P (of delta under force
-        control) from the last grids (NaN with one grid); it brackets the error.
+    error_estimate : float, estimated relative error, from the last grids, of the
+        load's unknown: under displacement control ``|force / P - 1|``, ``P`` the
+        force of the continuous problem at the given ``delta`` (the rim-corrected
+        force for a flat punch); under force control (``Scene(force=...)``, where
+        ``force`` is exact) ``|delta / delta_exact - 1|``, nothing about ``gamma``
+        or the pressure. Meant to bracket that error; NaN with one grid.
     estimate_rule : str, how it was estimated: "fitted", "clipped", "preasymptotic",
         "oscillating", "one_difference", "unchanged" or "unavailable".
     estimate_order : float, convergence order the estimate used (NaN if none).

@@ -936,7 +936,7 @@ pub fn fit_coating(
             (0..m)
                 .map(|k| {
                     let forces: Vec<f64> = history.iter().map(|f| f[k]).collect();
-                    estimate(&forces, Kind::of(scene)).error
+                    estimate(&forces, Kind::of(scene).theory_order()).error
                 })
                 .fold(0.0, f64::max)
         };

@@ -5,8 +5,12 @@
 //! of the relative error of the finest `P` ([`estimate`]) follows from theory
 //! and the last two differences:
 //!
-//! * Theory bounds the order. The coated pressure is smooth and `P` converges
-//!   like `h^2` (midpoint cells). The bare pressure has a square-root edge: the
+//! * Theory bounds the order. The coated pressure is smooth on the scale of
+//!   the coating's boundary layer at the contact edge ([`edge_layer`]), and `P`
+//!   converges like `h^2` (midpoint cells) once `h` resolves that layer; a
+//!   layer much thinner than `h` (a stiff coating, `A -> 0`) leaves the bare
+//!   edge on that grid, and the order falls continuously to the bare 1.5
+//!   ([`Kind::order_at`]). The bare pressure has a square-root edge: the
 //!   cells cut by the contact boundary give an error like `h^1.5` whose
 //!   coefficient depends on where the boundary falls between the nodes, so it
 //!   changes from grid to grid and may change sign. Measured: bare `P(h)` is
@@ -16,7 +20,8 @@
 //!   clipped to `[P_MIN, theory]` (a faster observed decay is luck, not a rate;
 //!   below `P_MIN` the sequence is not yet asymptotic), and the estimate is the
 //!   tail of the geometric series of ratio `2^-p` started from the larger of
-//!   `|d_k|` and `|d_{k-1}| 2^-p`: `max(|d_k|, |d_{k-1}| 2^-p) / (2^p - 1)`. The
+//!   `|d_k|` and `|d_{k-1}| 2^-p`, times [`SAFETY`] for the higher-order terms:
+//!   `SAFETY max(|d_k|, |d_{k-1}| 2^-p) / (2^p - 1)`. The
 //!   second term keeps one difference made small by cancellation from ending
 //!   the refinement.
 //! * Opposite signs (the error oscillates about the limit, or `P_{k-1}` is an
@@ -28,12 +33,20 @@
 //!   apply there is no estimate (NaN), and a tolerance cannot be promised.
 //!
 //! The refinement stops at the first grid with at least [`MIN_GRIDS`] grids
-//! solved and the estimate below `tol`. The returned `P` is the finest grid's
+//! solved, the coarsest of the last three resolving the contact
+//! ([`RESOLVED_CELLS`]), and the estimate below `tol`. The returned `P` is the finest grid's
 //! ([`ForceValue::FinestGrid`]), consistent with the returned pressure. Before
 //! each finer grid, the grids still needed are predicted from the estimate
-//! falling at the theoretical rate (the fastest it can): when the grid that
+//! falling at the fastest rate it can: when the grid that
 //! would reach `tol` (or the next one) exceeds the memory budget, the solve
 //! stops at once with [`SolverError::Unreachable`] and the best solution so far.
+//! The prediction assumes the fastest of theory's order and the measured
+//! rates, and is made only for a resolved contact: until then the refinement
+//! goes on while the next grid fits.
+//!
+//! What the estimate is of: under displacement control the relative error of
+//! `P` (the rim-corrected `P` of a flat punch); under force control, where `P`
+//! is given, the relative error of `delta`.
 
 use std::time::Instant;
 
@@ -50,6 +63,12 @@ use crate::SolveOptions;
 pub const MIN_GRIDS: usize = 3;
 /// Smallest order the estimate extrapolates with (pre-asymptotic below).
 pub const P_MIN: f64 = 0.5;
+/// Factor on an extrapolated tail (rules `Fitted`, `Clipped`,
+/// `Preasymptotic`): the geometric tail is exact only for a pure power of `h`;
+/// the higher-order terms left it at 0.83 and 0.96 of the actual error on
+/// Hertz's scene coated with `A = 1` and `0.3` at `h = 1/64` (references on
+/// grids four times finer).
+pub const SAFETY: f64 = 1.25;
 
 /// Kind of scene, for the theoretical convergence order of `P`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
@@ -76,7 +95,8 @@ impl Kind {
         }
     }
 
-    /// The order theory allows: 1.5 (bare), 2 (coated), 1 (flat).
+    /// The order theory allows once the grid resolves the pressure's edge:
+    /// 1.5 (bare), 2 (coated), 1 (flat).
     pub fn theory_order(self) -> f64 {
         match self {
             Kind::Flat => 1.0,
@@ -84,7 +104,84 @@ impl Kind {
             Kind::Coated => 2.0,
         }
     }
+
+    /// The order theory allows on spacing `h` when the coating's boundary
+    /// layer at the contact edge is `layer` wide ([`edge_layer`]): a layer
+    /// much thinner than `h` leaves the bare square-root edge (1.5), one much
+    /// wider smooths it (2), continuously in between:
+    /// `1.5 + 0.5 x^2 / (1 + x^2)`, `x = layer / h`. A bare scene (`layer = 0`)
+    /// and a flat punch keep their [`Kind::theory_order`].
+    ///
+    /// ```
+    /// use wedgecontact_solver::refine::Kind;
+    /// assert_eq!(Kind::Coated.order_at(0.0, 0.1), 1.5);
+    /// assert_eq!(Kind::Coated.order_at(0.1, 0.1), 1.75);
+    /// assert!(Kind::Coated.order_at(10.0, 0.1) > 1.999);
+    /// assert_eq!(Kind::Flat.order_at(1.0, 0.1), 1.0);
+    /// ```
+    pub fn order_at(self, layer: f64, h: f64) -> f64 {
+        match self {
+            Kind::Coated => {
+                let x2 = (layer / h).powi(2);
+                if x2.is_finite() {
+                    1.5 + 0.5 * x2 / (1.0 + x2)
+                } else {
+                    2.0
+                }
+            }
+            k => k.theory_order(),
+        }
+    }
 }
+
+/// Width of the coating's boundary layer at the contact edge of `sol`: the
+/// distance `s` from the edge within which the coating's displacement
+/// `A q^beta` outweighs the change of the elastic one. Near a bare edge
+/// `q = c s^(1/2)` and the elastic displacement of pressure varying on the
+/// scale `s` is about `2 pi q s` (the half-space symbol `2 pi / |k|`), so the
+/// two balance at `s = (A c^(beta - 1) / (2 pi))^(2 / (3 - beta))`
+/// (`A / (2 pi)` for a linear coating). `c` is taken as `2 q_max / sqrt(a)`,
+/// `a` the radius of the disc of the contact's area: above Hertz's
+/// `sqrt(2) q_max / sqrt(a)`, so the layer is, if anything, underrated
+/// (`beta < 1`) and the order with it. 0 without coating or contact.
+///
+/// ```
+/// use wedgecontact_solver::refine::edge_layer;
+/// assert_eq!(edge_layer(0.0, 0.4, 1.0, 0.1), 0.0);
+/// let l = edge_layer(0.3, 1.0, 1.0, 0.25); // linear: A / (2 pi)
+/// assert!((l - 0.3 / std::f64::consts::TAU).abs() < 1e-15);
+/// assert!(edge_layer(1e-300, 0.4, 1.0, 0.1) < 1e-200);
+/// ```
+pub fn edge_layer(compliance: f64, beta: f64, q_max: f64, area: f64) -> f64 {
+    if !(compliance > 0.0 && q_max > 0.0 && area > 0.0) {
+        return 0.0;
+    }
+    let a = (area / std::f64::consts::PI).sqrt();
+    let c = 2.0 * q_max / a.sqrt();
+    let l = (compliance * c.powf(beta - 1.0) / std::f64::consts::TAU).powf(2.0 / (3.0 - beta));
+    if l.is_nan() {
+        0.0
+    } else {
+        l
+    }
+}
+
+/// [`edge_layer`] of a grid solution.
+fn layer_of(scene: &Scene, sol: &GridSolution) -> f64 {
+    let q_max = sol.q.iter().fold(0.0f64, |m, &q| m.max(q));
+    let cells = sol.q.iter().filter(|&&q| q > 0.0).count();
+    let h = sol.grid.h;
+    edge_layer(scene.compliance, scene.beta, q_max, cells as f64 * h * h)
+}
+
+/// Contact cells across (the square root of their number) the coarsest of
+/// the last [`MIN_GRIDS`] grids must have before their estimate may stop a
+/// refinement or predict the grid a `tol` needs. Coarser, `P(h)` is
+/// pre-asymptotic: measured on Hertz's contact (`a0 = b0 = 0.3`,
+/// `delta = 0.08`, 5 cells across at `h = 1/8`), the estimate from `1/8 ...
+/// 1/32` is 0.79 of the error, and a small contact (`delta = 0.02`) falls
+/// far faster than theory for a few grids.
+pub const RESOLVED_CELLS: f64 = 8.0;
 
 /// Which branch of the rule produced an estimate (module docs).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
@@ -118,21 +215,22 @@ pub struct Estimate {
 }
 
 /// The rule of the module docs: estimate of the relative error of the last of
-/// `values`, computed on spacings halving each time, for a scene of `kind`.
+/// `values`, computed on spacings halving each time, whose theory allows
+/// convergence of order at most `theory` ([`Kind::order_at`]).
 ///
 /// ```
-/// use wedgecontact_solver::refine::{estimate, EstimateRule, Kind};
-/// // P(h) = 1 + h^2 on h = 1/8, 1/16, 1/32: exact tail
+/// use wedgecontact_solver::refine::{estimate, EstimateRule, SAFETY};
+/// // P(h) = 1 + h^2 on h = 1/8, 1/16, 1/32: the exact tail, times SAFETY
 /// let p: Vec<f64> = [8.0f64, 16.0, 32.0].iter().map(|n| 1.0 + 1.0 / (n * n)).collect();
-/// let e = estimate(&p, Kind::Coated);
+/// let e = estimate(&p, 2.0);
 /// assert_eq!(e.rule, EstimateRule::Fitted);
-/// assert!((e.error - (p[2] - 1.0) / p[2]).abs() < 1e-12);
+/// assert!((e.error - SAFETY * (p[2] - 1.0) / p[2]).abs() < 1e-12);
 /// // alternating errors: the larger swing
-/// let e = estimate(&[1.001, 0.999, 1.0005], Kind::Bare);
+/// let e = estimate(&[1.001, 0.999, 1.0005], 1.5);
 /// assert_eq!(e.rule, EstimateRule::Oscillating);
 /// assert!((e.error - 0.002 / 1.0005).abs() < 1e-12);
 /// ```
-pub fn estimate(values: &[f64], kind: Kind) -> Estimate {
+pub fn estimate(values: &[f64], theory: f64) -> Estimate {
     let k = values.len();
     let make = |error: f64, order: f64, rule| Estimate { error, order, rule };
     if k < 2 {
@@ -162,7 +260,6 @@ pub fn estimate(values: &[f64], kind: Kind) -> Estimate {
         );
     }
     let observed = (d1 / d2).log2();
-    let theory = kind.theory_order();
     let (p, rule) = if observed > theory + 1e-9 {
         (theory, EstimateRule::Clipped)
     } else if observed < P_MIN {
@@ -171,7 +268,7 @@ pub fn estimate(values: &[f64], kind: Kind) -> Estimate {
         (observed, EstimateRule::Fitted)
     };
     let r = p.exp2();
-    let tail = d2.abs().max(d1.abs() / r) / (r - 1.0);
+    let tail = SAFETY * d2.abs().max(d1.abs() / r) / (r - 1.0);
     make(rel(tail), p, rule)
 }
 
@@ -234,12 +331,25 @@ struct History {
     /// A flat punch's grid without the rim correction was solved: its `P(h)`
     /// is irregular, so no estimate holds.
     uncorrected: bool,
+    /// The order theory allows for the last two differences: that of the
+    /// coarsest of the last three grids ([`Kind::order_at`]).
+    theory: f64,
+    /// The estimate after each grid.
+    estimates: Vec<f64>,
+    /// Contact cells across on each grid (`sqrt` of their number).
+    cells: Vec<f64>,
 }
 
 impl History {
-    fn estimate(&self, kind: Kind) -> Estimate {
+    /// The last [`MIN_GRIDS`] grids resolve the contact ([`RESOLVED_CELLS`]).
+    fn resolved(&self) -> bool {
+        let k = self.cells.len();
+        k >= MIN_GRIDS && self.cells[k - MIN_GRIDS] >= RESOLVED_CELLS
+    }
+
+    fn estimate(&self) -> Estimate {
         let values: Vec<f64> = self.levels.iter().map(|l| l.1).collect();
-        let est = estimate(&values, kind);
+        let est = estimate(&values, self.theory);
         if self.uncorrected {
             Estimate {
                 error: f64::NAN,
@@ -251,7 +361,7 @@ impl History {
     }
 
     fn solution(&self, scene: &Scene, opts: &SolveOptions, sol: GridSolution) -> Solution {
-        let est = self.estimate(Kind::of(scene));
+        let est = self.estimate();
         let mut timings = self.timings;
         timings.total = self.start.elapsed().as_secs_f64();
         Solution {
@@ -288,30 +398,48 @@ impl History {
 }
 
 /// Why the refinement cannot go on from spacing `h` with estimate `est`:
-/// `None` if the next grid fits and the one predicted to reach `tol` does too.
+/// `None` if the next grid fits and no rate the sequence might follow rules
+/// out the grid that reaches `tol`. The prediction is made only once
+/// [`MIN_GRIDS`] grids resolve the contact ([`RESOLVED_CELLS`]: less resolved
+/// contacts are pre-asymptotic and often converge much faster than theory for
+/// a few grids), and it assumes
+/// the fastest of theory's order, the order of the last two differences and
+/// that of the last two estimates: never a rate the measured sequence beats.
 fn unreachable(
-    scene: &Scene,
     grid_for: &dyn Fn(f64) -> Result<Grid>,
     h: f64,
-    est: &Estimate,
-    grids: usize,
+    hist: &History,
+    kind: Kind,
     tol: f64,
 ) -> Option<String> {
     let next = h / 2.0;
     if let Err(e) = grid_for(next) {
         return Some(format!("the next grid, h = {next}, does not fit ({e})"));
     }
-    if grids < MIN_GRIDS {
+    let k = hist.levels.len();
+    if !hist.resolved() {
         return None;
     }
-    let order = Kind::of(scene).theory_order();
+    let est = hist.estimate();
+    let v = |i: usize| hist.levels[i].1;
+    let (d1, d2) = (v(k - 2) - v(k - 3), v(k - 1) - v(k - 2));
+    let rate = |a: f64, b: f64| {
+        let r = (a.abs() / b.abs()).log2();
+        if r.is_finite() {
+            r
+        } else {
+            0.0
+        }
+    };
+    let measured = rate(d1, d2).max(rate(hist.estimates[k - 2], hist.estimates[k - 1]));
+    let order = kind.theory_order().max(hist.theory).max(measured);
     let j = halvings_needed(est.error, tol, order);
     let target = h / f64::from(j).exp2();
     match grid_for(target) {
         Ok(_) => None,
         Err(e) => Some(format!(
-            "even falling like h^{order}, the estimate {:.2e} at h = {h} needs h = {target} \
-             ({e})",
+            "even falling like h^{order:.2} (the fastest of theory's order and the measured \
+             rates), the estimate {:.2e} at h = {h} needs h = {target} ({e})",
             est.error
         )),
     }
@@ -411,6 +539,9 @@ pub fn run_from(
         attempts: Vec::new(),
         levels: Vec::new(),
         uncorrected: false,
+        theory: kind.theory_order(),
+        estimates: Vec::new(),
+        cells: Vec::new(),
     };
     let fixed = opts
         .h
@@ -442,12 +573,22 @@ pub fn run_from(
         };
         hist.levels.push((grid.h, value));
         hist.uncorrected |= kind == Kind::Flat && sol.rim_factor.is_none();
-        let est = hist.estimate(kind);
         let grids = hist.levels.len();
+        // the coarsest grid of the last two differences decides the order
+        let coarse = hist.levels[grids.saturating_sub(3)].0;
+        hist.theory = kind.order_at(layer_of(scene, &sol), coarse);
+        hist.cells
+            .push((sol.q.iter().filter(|&&q| q > 0.0).count() as f64).sqrt());
+        let est = hist.estimate();
+        hist.estimates.push(est.error);
         match &fixed {
             Some(hs) if grids == hs.len() => return Ok(hist.solution(scene, opts, sol)),
             Some(hs) => h = hs[grids],
-            None if grids >= MIN_GRIDS && est.error < opts.tol => {
+            // no contact (all P = 0) needs no resolution
+            None if grids >= MIN_GRIDS
+                && est.error < opts.tol
+                && (hist.resolved() || est.rule == EstimateRule::Unchanged) =>
+            {
                 return Ok(hist.solution(scene, opts, sol))
             }
             None if hist.uncorrected => {
@@ -461,7 +602,7 @@ pub fn run_from(
                 });
             }
             None => {
-                if let Some(reason) = unreachable(scene, grid_for, h, &est, grids, opts.tol) {
+                if let Some(reason) = unreachable(grid_for, h, &hist, kind, opts.tol) {
                     return Err(SolverError::Unreachable {
                         tol: opts.tol,
                         reason,
@@ -487,11 +628,11 @@ mod tests {
     fn smooth_sequences_get_their_exact_tail() {
         for (p, kind) in [(2.0, Kind::Coated), (1.5, Kind::Bare), (1.0, Kind::Bare)] {
             let v = seq(|h| 2.0 - 3.0 * h.powf(p), &[8.0, 16.0, 32.0, 64.0]);
-            let e = estimate(&v, kind);
+            let e = estimate(&v, kind.theory_order());
             assert_eq!(e.rule, EstimateRule::Fitted, "p = {p}");
             assert!((e.order - p).abs() < 1e-9);
             let actual = (v[3] - 2.0).abs() / v[3];
-            assert!((e.error / actual - 1.0).abs() < 1e-9, "p = {p}: {e:?}");
+            assert!((e.error / actual - SAFETY).abs() < 1e-9, "p = {p}: {e:?}");
         }
     }
 
@@ -499,21 +640,21 @@ mod tests {
     fn fast_decay_is_clipped_to_theory_and_stays_an_upper_bound() {
         // order 3 observed on a coated scene: extrapolate with 2, from the older difference
         let v = seq(|h| 1.0 + h.powi(3), &[8.0, 16.0, 32.0]);
-        let e = estimate(&v, Kind::Coated);
+        let e = estimate(&v, Kind::Coated.theory_order());
         assert_eq!(e.rule, EstimateRule::Clipped);
         assert_eq!(e.order, 2.0);
         let d1 = v[1] - v[0];
-        assert!((e.error - d1.abs() / 4.0 / 3.0 / v[2]).abs() < 1e-15);
+        assert!((e.error - SAFETY * d1.abs() / 4.0 / 3.0 / v[2]).abs() < 1e-15);
         assert!(e.error > (v[2] - 1.0) / v[2]);
         // a bare scene clips at 1.5
-        assert_eq!(estimate(&v, Kind::Bare).order, 1.5);
+        assert_eq!(estimate(&v, Kind::Bare.theory_order()).order, 1.5);
     }
 
     #[test]
     fn sign_changes_take_the_larger_difference() {
         // the issue's bare Problem A: errors -9.0e-4, +9.3e-4, +5.2e-4
         let v = [1.0 - 9.0e-4, 1.0 + 9.3e-4, 1.0 + 5.2e-4];
-        let e = estimate(&v, Kind::Bare);
+        let e = estimate(&v, Kind::Bare.theory_order());
         assert_eq!(e.rule, EstimateRule::Oscillating);
         assert!((e.error - 1.83e-3 / v[2]).abs() < 1e-12);
         assert!(e.error > 5.2e-4);
@@ -524,33 +665,35 @@ mod tests {
     fn near_constant_differences_are_preasymptotic() {
         // the issue's bare free face: differences -5.1e-7, -6.6e-7 on P of about 2e-3
         let v = [2.0e-3, 2.0e-3 - 5.1e-7, 2.0e-3 - 11.7e-7];
-        let e = estimate(&v, Kind::Bare);
+        let e = estimate(&v, Kind::Bare.theory_order());
         assert_eq!(e.rule, EstimateRule::Preasymptotic);
         assert_eq!(e.order, P_MIN);
-        let want = 6.6e-7 / (P_MIN.exp2() - 1.0) / v[2];
+        let want = SAFETY * 6.6e-7 / (P_MIN.exp2() - 1.0) / v[2];
         assert!((e.error / want - 1.0).abs() < 1e-6, "{e:?}");
         // differences that grow are pre-asymptotic too
         let grow = [1.0, 1.001, 1.003];
         assert_eq!(
-            estimate(&grow, Kind::Coated).rule,
+            estimate(&grow, Kind::Coated.theory_order()).rule,
             EstimateRule::Preasymptotic
         );
     }
 
     #[test]
     fn few_values_and_degenerate_sequences() {
-        let e = estimate(&[1.0], Kind::Coated);
+        let e = estimate(&[1.0], Kind::Coated.theory_order());
         assert!(e.error.is_nan() && e.rule == EstimateRule::Unavailable);
-        let e = estimate(&[1.0, 1.01], Kind::Coated);
+        let e = estimate(&[1.0, 1.01], Kind::Coated.theory_order());
         assert_eq!(e.rule, EstimateRule::OneDifference);
         assert!((e.error - 0.01 / 1.01).abs() < 1e-15);
-        let e = estimate(&[0.0, 0.0, 0.0], Kind::Bare);
+        let e = estimate(&[0.0, 0.0, 0.0], Kind::Bare.theory_order());
         assert_eq!((e.error, e.rule), (0.0, EstimateRule::Unchanged));
         // a zero difference after a non-zero one is no proof of convergence
-        let e = estimate(&[1.0, 1.01, 1.01], Kind::Bare);
+        let e = estimate(&[1.0, 1.01, 1.01], Kind::Bare.theory_order());
         assert_eq!(e.rule, EstimateRule::Oscillating);
         assert!((e.error - 0.01 / 1.01).abs() < 1e-15);
-        assert!(estimate(&[1.0, 2.0, f64::NAN], Kind::Bare).error.is_nan());
+        assert!(estimate(&[1.0, 2.0, f64::NAN], Kind::Bare.theory_order())
+            .error
+            .is_nan());
     }
 
     #[test]
@@ -565,19 +708,26 @@ mod tests {
         assert_eq!((Kind::of(&s), Kind::Flat.theory_order()), (Kind::Flat, 1.0));
         // first order: the exact tail; faster decay is clipped to 1
         let v = seq(|h| 1.0 - h, &[16.0, 32.0, 64.0]);
-        let e = estimate(&v, Kind::Flat);
-        assert!((e.error - (1.0 - v[2]) / v[2]).abs() < 1e-12, "{e:?}");
+        let e = estimate(&v, Kind::Flat.theory_order());
+        assert!(
+            (e.error - SAFETY * (1.0 - v[2]) / v[2]).abs() < 1e-12,
+            "{e:?}"
+        );
         assert_eq!(
-            estimate(&seq(|h| 1.0 - h * h, &[8.0, 16.0, 32.0]), Kind::Flat).order,
+            estimate(
+                &seq(|h| 1.0 - h * h, &[8.0, 16.0, 32.0]),
+                Kind::Flat.theory_order()
+            )
+            .order,
             1.0
         );
         // rim-corrected Boussinesq P (a = 0.3, delta = 0.05) on h = 1/64, 1/128, 1/256
         let v = [9.4969030467e-3, 9.5207644290e-3, 9.5346348943e-3];
         let actual = 1.0 - v[2] / (0.03 / std::f64::consts::PI);
-        let e = estimate(&v, Kind::Flat);
+        let e = estimate(&v, Kind::Flat.theory_order());
         assert_eq!(e.rule, EstimateRule::Fitted);
         assert!(
-            e.error >= actual && e.error < 1.5 * actual,
+            e.error >= actual && e.error < 1.5 * SAFETY * actual,
             "{e:?} vs {actual:e}"
         );
     }

@@ -68,9 +68,18 @@ pub struct Solution {
     pub attempts: Vec<Attempt>,
     /// Inner solves on the finest grid (more than one under force control).
     pub solves: usize,
-    /// Estimated relative error of `P` (of `delta` under force control, where
-    /// `P` is given) from the last grids by the rule of [`crate::refine`];
-    /// NaN when no coarser grid fits.
+    /// Estimated relative error of the load's unknown on the returned grid,
+    /// from the last grids by the rule of [`crate::refine`]:
+    /// * displacement control ([`crate::Load::Displacement`]): `|P_h / P - 1|`,
+    ///   `P_h` the returned `force` (rim-corrected for a flat punch) and `P` the
+    ///   force of the continuous problem at the given `delta`, `gamma`;
+    /// * force control ([`crate::Load::Force`]): `|delta_h / delta - 1|`, the
+    ///   returned `delta` against that of the continuous problem at the given
+    ///   `P`, which `force` equals exactly; no bound on `gamma` or the pressure.
+    ///
+    /// It is meant to bracket that error (checked against Hertz, Boussinesq and
+    /// finer grids in `tests/estimate.rs`); NaN when no coarser grid fits.
+    /// `levels` holds the values it was computed from.
     pub error_estimate: f64,
     /// How `error_estimate` was obtained.
     pub estimate_rule: EstimateRule,

@@ -55,13 +55,14 @@ fn flat_circle_is_boussinesq() {
             1.0 / h,
             sol.error_estimate
         );
-        // rim-corrected: measured -1.30e-2, -5.49e-3 (stair-cased: -7.1e-3, -7.7e-3)
+        // rim-corrected: measured -1.30e-2, -5.49e-3 (stair-cased: -7.1e-3, -7.7e-3),
+        // i.e. 0.125 h / a and 0.105 h / a: gated at 0.15 h / a
         assert_eq!(sol.force_value, ForceValue::RimCorrected);
         assert!(
-            err < 0.0 && err.abs() < 0.5 * h / a,
+            err < 0.0 && err.abs() < 0.15 * h / a,
             "h = {h}: P error {err:e}"
         );
-        assert!(sol.error_estimate >= err.abs() / 2.0, "h = {h}: {sol:?}");
+        assert!(sol.error_estimate >= err.abs(), "h = {h}: {sol:?}");
         // the raw Int q dS is the corrected force over sqrt(A / A_h)
         let on_base = nodes(&sol).filter(|&(_, x, y)| x.hypot(y) <= a).count();
         let raw: f64 = sol.pressure.iter().sum::<f64>() * h * h;
