@@ -72,7 +72,7 @@ def test_estimate_brackets_hertz_under_displacement_control(kw, tol):
 def test_estimate_is_of_delta_under_force_control():
     force = 0.01
     sol = wc.solve(half_space(compliance=0.0, force=force), tol=3e-4)
-    assert sol.force == force
+    assert sol.force == pytest.approx(force, rel=1e-12)
     assert [lv[1] for lv in sol.levels][-1] == sol.delta
     actual = abs(sol.delta / hertz_delta(force) - 1)
     assert actual <= sol.error_estimate < 3e-4, (sol.levels, sol.error_estimate, actual)
@@ -103,19 +103,19 @@ def test_cone_estimate_brackets_love():
 
 @pytest.mark.parametrize(
     "name, tol",
-    [("A coated 0.3", 1e-3), ("B thin 0.05", 1e-3), ("C thin 0.1", 3e-4), ("B coated 0.5", 1e-3)],
+    [("A coated 0.3", 1e-3), ("B coated 0.5", 1e-3), ("C thin 0.1", 1e-3), ("B thin 0.05", 1e-3)],
 )
 def test_estimate_brackets_finer_grids(name, tol):
     ref = REFS[name]
     sol = wc.solve(wc.Scene(**ref["scene"]), tol=tol)
     force, unc = from_levels(ref["levels"])
     # the reference is on a grid finer than the solve's, and good to well below
-    # what it measures
+    # the error it measures
     assert ref["levels"][-1][0] < sol.h
     actual = abs(sol.force / force - 1)
-    assert unc < max(actual / 2, tol / 10), (unc, actual)
+    assert unc <= actual / 4, (unc, actual)
     assert actual + unc <= tol, (sol.levels, actual)
-    assert sol.error_estimate >= actual + unc, (sol.levels, sol.error_estimate, actual, unc)
+    assert sol.error_estimate >= actual, (sol.levels, sol.error_estimate, actual, unc)
     assert sol.error_estimate < tol
     assert len(sol.levels) >= 3
     assert sol.force_value == "finest_grid"

@@ -281,7 +281,7 @@ class Solution:
         load's unknown: under displacement control ``|force / P - 1|``, ``P`` the
         force of the continuous problem at the given ``delta`` (the rim-corrected
         force for a flat punch); under force control (``Scene(force=...)``, where
-        ``force`` is exact) ``|delta / delta_exact - 1|``, nothing about ``gamma``
+        ``force`` is the given one) ``|delta / delta_exact - 1|``, nothing about ``gamma``
         or the pressure. Meant to bracket that error; NaN with one grid.
     estimate_rule : str, how it was estimated: "fitted", "clipped", "preasymptotic",
         "oscillating", "one_difference", "unchanged" or "unavailable".

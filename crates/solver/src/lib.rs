@@ -137,8 +137,10 @@ impl SolveOptions {
 /// <= [`SolveOptions::residual_tol`] (at most [`method::RESIDUAL_TOL`]),
 /// checked afresh from the final pressure. With `h: None`, the grid is refined
 /// from the coarsest `h` (1/8 for `eps = 1/2`) until at least three grids are
-/// solved and the estimate of the relative error of `P` ([`refine`]) is below
-/// `tol`; a `tol` no grid within the memory budget can reach fails early with
+/// solved, the contact is resolved, and the estimate ([`refine`]) of the
+/// relative error of `P` (of `delta` under force control:
+/// [`Solution::error_estimate`]) is below `tol`; a `tol` that no grid within
+/// the memory budget can reach, even at the fastest rate the grids showed, fails early with
 /// [`SolverError::Unreachable`], carrying the best solution. With `h: Some(h)`
 /// up to two coarser grids `4 h, 2 h`, none coarser than the refinement's first
 /// grid, give `error_estimate` (NaN when there is none).

@@ -177,11 +177,11 @@ fn layer_of(scene: &Scene, sol: &GridSolution) -> f64 {
 /// Contact cells across (the square root of their number) the coarsest of
 /// the last [`MIN_GRIDS`] grids must have before their estimate may stop a
 /// refinement or predict the grid a `tol` needs. Coarser, `P(h)` is
-/// pre-asymptotic: measured on Hertz's contact (`a0 = b0 = 0.3`,
-/// `delta = 0.08`, 5 cells across at `h = 1/8`), the estimate from `1/8 ...
-/// 1/32` is 0.79 of the error, and a small contact (`delta = 0.02`) falls
-/// far faster than theory for a few grids.
-pub const RESOLVED_CELLS: f64 = 8.0;
+/// pre-asymptotic: the estimate from `1/8 ... 1/32` was 0.79 of the error on
+/// Hertz's contact (`a0 = b0 = 0.3`, `delta = 0.08`, 5.4 cells across at
+/// `h = 1/8`) and 0.74 on Table 1's clamped `A = 0.5` (9.0 cells), and a
+/// small contact (`delta = 0.02`) falls far faster than theory for a few grids.
+pub const RESOLVED_CELLS: f64 = 10.0;
 
 /// Which branch of the rule produced an estimate (module docs).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]

@@ -75,7 +75,7 @@ pub struct Solution {
     ///   force of the continuous problem at the given `delta`, `gamma`;
     /// * force control ([`crate::Load::Force`]): `|delta_h / delta - 1|`, the
     ///   returned `delta` against that of the continuous problem at the given
-    ///   `P`, which `force` equals exactly; no bound on `gamma` or the pressure.
+    ///   `P`, which `force` equals (to rounding); no bound on `gamma` or the pressure.
     ///
     /// It is meant to bracket that error (checked against Hertz, Boussinesq and
     /// finer grids in `tests/estimate.rs`); NaN when no coarser grid fits.

@@ -248,7 +248,7 @@ fn force_control_estimates_the_error_of_delta() {
         sol.delta,
         sol.error_estimate
     );
-    assert_eq!(sol.force, force);
+    assert!((sol.force / force - 1.0).abs() < 1e-12);
     assert_eq!(sol.levels.last().unwrap().1, sol.delta);
     assert!(actual <= 3e-4 && sol.error_estimate >= actual && sol.error_estimate < 3e-4);
 }
