@@ -140,7 +140,9 @@ def test_solution_reports_the_rule_and_the_budget():
     assert sol.kernel_tol == pytest.approx(1e-5)
     assert sol.residual_tol == 1e-10
     assert sol.residuals[-1] <= sol.residual_tol
-    assert [h for h, _ in sol.levels] == [0.125, 0.0625, 0.03125][: len(sol.levels)]
+    # 9 contact cells across at h = 1/8: not resolved (RESOLVED_CELLS = 10), so
+    # the three grids 1/16 ... 1/64 decide
+    assert [h for h, _ in sol.levels] == [0.125, 0.0625, 0.03125, 0.015625]
     fixed = wc.solve(wc.Scene(compliance=0.5), h=1 / 16, kernel_tol=1e-9)
     assert fixed.kernel_tol == 1e-9
     assert [h for h, _ in fixed.levels] == [0.125, 0.0625]  # never coarser than 1/8
@@ -155,7 +157,7 @@ def test_unreachable_tol_raises_tolerance_error_with_best():
     assert isinstance(e, wc.ConvergenceError)
     assert e.tol == 1e-9
     assert isinstance(e.best, wc.Solution)
-    assert e.best.h == 1 / 32  # decided after three small grids
+    assert e.best.h == 1 / 64  # decided once three grids resolve the contact
     assert e.estimate == e.best.error_estimate > 1e-9
     assert "tol = 1e-9 cannot be reached" in str(e)
     assert "best" in e.hint

@@ -72,9 +72,10 @@ fn unreachable_tol_fails_early_with_the_best_solution() {
     match solve(&scene, &tol(1e-9)) {
         Err(SolverError::Unreachable { tol, reason, best }) => {
             assert_eq!(tol, 1e-9);
-            // decided from the first three grids, before any large one is built
-            assert_eq!(best.levels.len(), 3, "{reason}");
-            assert_eq!(best.h, 1.0 / 32.0);
+            // decided once three grids resolve the contact (1/16 ... 1/64: 9
+            // cells across at 1/8), before any large one is built
+            assert_eq!(best.levels.len(), 4, "{reason}");
+            assert_eq!(best.h, 1.0 / 64.0);
             assert!(best.error_estimate > 1e-9 && best.error_estimate < 1e-2);
             assert!(reason.contains("memory budget"), "{reason}");
         }
