@@ -135,7 +135,12 @@ EXACT: Dict[str, Any] = {
         0.0,
         "delta",
     ),
-    "half-space flat circle 0.3 force": ("Boussinesq delta = pi P / (2 a)", PI * 0.01 / 0.6, 0.0, "delta"),
+    "half-space flat circle 0.3 force": (
+        "Boussinesq delta = pi P / (2 a)",
+        PI * 0.01 / 0.6,
+        0.0,
+        "delta",
+    ),
     "half-space flat circle 0.3": ("Boussinesq 2 a delta / pi", 2 * 0.3 * 0.05 / PI, 0.0, "P"),
     "half-space cone 0.2": ("Love 2 delta^2 / (pi^2 k)", 2 * 0.1**2 / (PI**2 * 0.2), 0.0, "P"),
 }

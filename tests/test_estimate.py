@@ -89,7 +89,9 @@ def test_flat_punch_estimate_brackets_boussinesq(load):
     kw = {"delta": delta} if load == "delta" else {"force": 2 * a * delta / PI}
     scene = wc.Scene(lam=math.inf, compliance=0.0, punch=wc.Punch.flat_circle(a), **kw)
     sol = wc.solve(scene, tol=3e-3)
-    actual = abs(sol.force / (2 * a * delta / PI) - 1) if load == "delta" else abs(sol.delta / delta - 1)
+    actual = (
+        abs(sol.force / (2 * a * delta / PI) - 1) if load == "delta" else abs(sol.delta / delta - 1)
+    )
     assert actual <= sol.error_estimate < 3e-3, (sol.levels, sol.error_estimate, actual)
 
 
