@@ -29,7 +29,7 @@
 //!   differences unscaled (the error of `P_k` is at most the swing around it).
 //! * One difference (two grids): `|d_k|`, which bounds the tail for any order `>= 1`.
 //! * A flat punch ([`Kind::Flat`]): the values are the rim-corrected forces of
-//!   [`crate::rim`], first order (theory 1); when a grid's correction does not
+//!   [`crate::solving::rim`], first order (theory 1); when a grid's correction does not
 //!   apply there is no estimate (NaN), and a tolerance cannot be promised.
 //!
 //! The refinement stops at the first grid with at least [`MIN_GRIDS`] grids
@@ -52,12 +52,15 @@ use std::time::Instant;
 
 use serde::Serialize;
 
-use crate::equilibrium::{solve_grid, GridSolution, Warm};
-use crate::error::{Result, SolverError};
-use crate::grid::Grid;
-use crate::scene::{Load, Scene};
-use crate::solution::{ForceValue, Solution, Timings};
-use crate::SolveOptions;
+use crate::base::error::{Result, SolverError};
+use crate::geometry::grid::Grid;
+use crate::model::scene::{Load, Scene};
+use crate::report::solution::{ForceValue, Solution, Timings};
+use crate::solving::equilibrium::{solve_grid, GridSolution, Warm};
+use crate::solving::SolveOptions;
+
+// Plain report data, below every layer; its public path stays here.
+pub use crate::report::EstimateRule;
 
 /// Grids solved before a tolerance-driven refinement may stop.
 pub const MIN_GRIDS: usize = 3;
@@ -79,7 +82,7 @@ pub enum Kind {
     /// `A > 0`: smooth pressure, `P` converges like `h^2`.
     Coated,
     /// A flat punch: square-root rim on the base's edge; the rim-corrected
-    /// `P` ([`crate::rim`]) converges like `h`.
+    /// `P` ([`crate::solving::rim`]) converges like `h`.
     Flat,
 }
 
@@ -182,26 +185,6 @@ fn layer_of(scene: &Scene, sol: &GridSolution) -> f64 {
 /// `h = 1/8`) and 0.74 on Table 1's clamped `A = 0.5` (9.0 cells), and a
 /// small contact (`delta = 0.02`) falls far faster than theory for a few grids.
 pub const RESOLVED_CELLS: f64 = 10.0;
-
-/// Which branch of the rule produced an estimate (module docs).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "snake_case")]
-pub enum EstimateRule {
-    /// Same-sign differences, observed order within `[P_MIN, theory]`.
-    Fitted,
-    /// Same-sign differences falling faster than theory: theory's order used.
-    Clipped,
-    /// Same-sign differences falling slower than `h^P_MIN`: `P_MIN` used.
-    Preasymptotic,
-    /// Differences of opposite sign: the larger difference.
-    Oscillating,
-    /// Two grids only: the one difference.
-    OneDifference,
-    /// The last three values are equal (e.g. no contact): zero.
-    Unchanged,
-    /// One grid only: no estimate (NaN).
-    Unavailable,
-}
 
 /// An estimate of the relative error of the last of a sequence of values.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
