@@ -48,9 +48,14 @@ fn fixed_h_estimates_from_up_to_two_coarser_grids() {
     assert_eq!(hs, [0.125, 0.0625, 0.03125]);
     assert_eq!(sol.h, 1.0 / 32.0);
     // same-sign differences falling at least like h^2 (observed 2.3 here):
-    // extrapolated with theory's order 2, never faster
+    // extrapolated with theory's order, never faster: just below 2, the
+    // coating's edge layer (A = 0.5) being several h = 1/8 wide
     assert_eq!(sol.estimate_rule, EstimateRule::Clipped, "{:?}", sol.levels);
-    assert_eq!(sol.estimate_order, 2.0);
+    assert!(
+        sol.estimate_order > 1.99 && sol.estimate_order < 2.0,
+        "{}",
+        sol.estimate_order
+    );
     assert!(sol.error_estimate.is_finite() && sol.error_estimate > 0.0);
     // no grid coarser than 1/8 is used: one coarser grid for h = 1/16, none for 1/8
     let at = |h: f64| SolveOptions {
@@ -122,6 +127,8 @@ fn kernel_tol_is_validated_and_used() {
 fn hertz_scene(compliance: f64, load: Load) -> Scene {
     let mut s = Scene::table1(Face::Sliding, compliance);
     s.lam = f64::INFINITY;
+    s.a0 = 0.3;
+    s.b0 = 0.3;
     s.load = load;
     s
 }
