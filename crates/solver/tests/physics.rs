@@ -151,16 +151,14 @@ fn force_converges_at_second_order_and_estimate_brackets_error() {
         },
     )
     .unwrap();
-    // against the 1/128 grid, finer than the one the refinement stopped on, with
-    // that grid's own uncertainty |P(1/128) - P(1/64)| (order >= 1, monotone):
+    // against the 1/256 grid, finer than the one the refinement stopped on, with
+    // that grid's own uncertainty |P(1/256) - P(1/128)| (order >= 1, monotone):
     // the estimate brackets the error and the error is within tol
-    assert!(auto.h > 1.0 / 128.0, "h = {}", auto.h);
-    let unc = (reference - p[3]).abs() / reference;
-    let actual = (auto.force / reference - 1.0).abs();
-    assert!(
-        unc < actual / 2.0,
-        "reference uncertainty {unc:e}, actual {actual:e}"
-    );
+    let fine = solve(&scene, &at(1.0 / 256.0)).unwrap().force;
+    assert!(auto.h > 1.0 / 256.0, "h = {}", auto.h);
+    let unc = (fine - reference).abs() / fine;
+    let actual = (auto.force / fine - 1.0).abs();
+    assert!(unc < actual / 2.0, "reference uncertainty {unc:e}, actual {actual:e}");
     assert!(actual + unc <= 1e-4, "actual {actual:e} + {unc:e}");
     assert!(
         auto.error_estimate >= actual + unc && auto.error_estimate < 1e-4,
