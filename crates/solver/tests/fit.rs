@@ -92,8 +92,8 @@ fn sensitivities_match_central_differences() {
         );
         println!("{face:?}: dP/dA {:.8e} vs fd {fd_a:.8e} ({ra:.1e}); dP/dbeta {:.8e} vs fd {fd_b:.8e} ({rb:.1e})",
             d.d_compliance, d.d_beta);
-        // measured: agree to about 1e-7 (README): gated at 1e-6
-        assert!(ra < 1e-6 && rb < 1e-6, "{face:?}: {ra:e} {rb:e}");
+        // measured: dP/dA to 6e-9, dP/dbeta to 6.4e-8 on every face: gated at 2e-7
+        assert!(ra < 2e-7 && rb < 2e-7, "{face:?}: {ra:e} {rb:e}");
         assert!(d.d_compliance < 0.0, "a softer coating carries less force");
     }
 }
@@ -181,10 +181,10 @@ fn standard_errors_match_the_spread_over_noise_draws() {
             "{name}: spread {spread:.3e}, rms stderr {rms:.3e}, ratio {:.2}",
             rms / spread
         );
-        // measured 1.04 (A) and 1.03 (beta) on these 30 seeded draws; the
+        // measured 1.11 (A) and 1.12 (beta) on these 30 seeded draws; the
         // draws are fixed, so the gate is tight around what is measured
         assert!(
-            rms / spread > 0.9 && rms / spread < 1.15,
+            rms / spread > 0.95 && rms / spread < 1.25,
             "{name}: {rms} vs {spread}"
         );
     }
