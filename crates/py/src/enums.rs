@@ -80,6 +80,14 @@ impl From<PyDomain> for Domain {
 
 #[pymethods]
 impl PyFace {
+    /// Every serde name.
+    #[classattr]
+    fn names() -> Vec<String> {
+        [PyFace::Sliding, PyFace::Clamped, PyFace::Free]
+            .map(|f| f.value())
+            .to_vec()
+    }
+
     /// The serde name: `"sliding"`, `"clamped"` or `"free"`.
     #[getter]
     fn value(&self) -> String {
@@ -92,6 +100,14 @@ impl PyFace {
 
 #[pymethods]
 impl PyMethod {
+    /// Every name (the CLI's `--method` choices).
+    #[classattr]
+    fn names() -> Vec<&'static str> {
+        [PyMethod::Auto, PyMethod::Picard, PyMethod::Newton]
+            .map(|m| m.value())
+            .to_vec()
+    }
+
     /// The serde name: `"auto"`, `"picard"` or `"newton"`.
     #[getter]
     fn value(&self) -> &'static str {
@@ -108,6 +124,14 @@ impl PyMethod {
 
 #[pymethods]
 impl PyDomain {
+    /// Every name (the CLI's `--domain` choices).
+    #[classattr]
+    fn names() -> Vec<&'static str> {
+        [PyDomain::Auto, PyDomain::Fixed]
+            .map(|d| d.value())
+            .to_vec()
+    }
+
     /// The name: `"auto"` or `"fixed"`.
     #[getter]
     fn value(&self) -> &'static str {
