@@ -126,3 +126,73 @@ def test_no_contact_is_valid_and_says_so():
     assert sol.force == 0.0
     assert not np.any(sol.contact)
     assert np.all(sol.pressure == 0.0)
+
+
+# Issue 19, item 6: the message names the cause - the parameter that is wrong,
+# not the one where the failure was noticed - and reads as a sentence.
+CAUSES = [
+    # a load whose contact region needs more than the memory budget names the load
+    ("force too large", lambda: wc.solve(wc.Scene(force=1e6)), ValueError, "invalid force = 1000000"),
+    (
+        "force too large, half-space, h",
+        lambda: wc.solve(wc.Scene(force=1e6, lam=INF), h=0.125),
+        ValueError,
+        "invalid force",
+    ),
+    (
+        "delta too large, half-space",
+        lambda: wc.solve(wc.Scene(delta=1e4, lam=INF)),
+        ValueError,
+        "invalid delta = 10000",
+    ),
+    # ... and shows the curvature that makes S0 long
+    ("b0 tiny", lambda: wc.solve(wc.Scene(b0=1e-12, lam=INF)), ValueError, "b0 = 0.000000000001"),
+    # a rectangle too large even on its coarsest grid names eps
+    ("eps too large", lambda: wc.solve(wc.Scene(eps=1e4, lam=INF)), ValueError, "invalid eps"),
+    ("eps too large, h", lambda: wc.solve(wc.Scene(eps=1e4, lam=INF), h=0.125), ValueError, "eps"),
+    # a given h too small names h
+    ("h too small", lambda: solve(h=1.0 / 4096), ValueError, "invalid h: grid of"),
+    # a coated flat punch with tol: what is not available, why, what to pass
+    (
+        "coated flat punch, tol",
+        lambda: wc.solve(wc.Scene(punch=wc.Punch.flat_circle(0.2)), tol=1e-3),
+        ValueError,
+        "is not available for this flat punch: a coated flat punch",
+    ),
+]
+
+
+@pytest.mark.parametrize("label,thunk,exc,fragment", CAUSES, ids=[c[0] for c in CAUSES])
+def test_the_message_names_the_cause(label, thunk, exc, fragment):
+    with pytest.raises(exc) as info:
+        thunk()
+    message = str(info.value)
+    assert fragment in message, f"{label}: {message}"
+    for garbled in ("h/tol", "must be not", "= NaN", "= nan"):
+        assert garbled not in message, f"{label}: {message}"
+
+
+def test_a_coated_flat_punch_solves_with_h():
+    sol = wc.solve(wc.Scene(punch=wc.Punch.flat_circle(0.2)), h=0.125)
+    assert sol.force > 0 and math.isnan(sol.error_estimate)
+
+
+@pytest.mark.parametrize(
+    "text,line,fragment",
+    [
+        ("delta,force\n0.01,1e-4\n0.02,3e-4,7\n", 3, "expected 2 columns (delta,force), got 3"),
+        ("delta,force\n0.01,1e-4\n\n0.02\n", 4, "expected 2 columns (delta,force), got 1"),
+        ("delta,force\n0.01,1e-4\n0.02,x\n", 3, "expected two numbers"),
+        ("delta,force\n0.01,nan\n", 2, "finite"),
+    ],
+)
+def test_cli_fit_rejects_a_bad_row_naming_its_line(tmp_path, capsys, text, line, fragment):
+    from wedgecontact import cli
+
+    curve = tmp_path / "curve.csv"
+    curve.write_text(text)
+    scene = tmp_path / "scene.json"
+    scene.write_text(wc.Scene().to_json())
+    assert cli.main(["fit", str(curve), "--scene", str(scene), "--h", "0.125"]) == 2
+    err = capsys.readouterr().err
+    assert f"line {line}: " in err and fragment in err, err

@@ -16,24 +16,44 @@ __all__ = ["add_fit_parser", "read_curve"]
 
 
 def read_curve(path: str) -> tuple[list[float], list[float]]:
-    """``(deltas, forces)`` from a CSV file with the columns ``delta,force`` (a header row)."""
+    """``(deltas, forces)`` from a CSV file with the columns ``delta,force`` (a
+    header row naming them; other named columns are ignored). Every data row
+    must have one finite number per column of the header: a row with a missing
+    or an extra column is an error naming its line (blank lines are skipped)."""
     try:
         with open(path, encoding="utf-8", newline="") as f:
-            rows = list(csv.reader(f))
+            reader = csv.reader(f)
+            # (line number of the row's start, row): the reader counts lines itself,
+            # so blank lines and quoted line breaks keep the numbers right.
+            rows = []
+            start = 1
+            for r in reader:
+                if r and any(c.strip() for c in r):
+                    rows.append((start, r))
+                start = reader.line_num + 1
     except OSError as exc:
         raise SceneFileError(f"cannot read {path}: {exc.strerror or exc}") from None
-    rows = [r for r in rows if r and any(c.strip() for c in r)]
-    header = [c.strip().lower() for c in rows[0]] if rows else []
+    except (csv.Error, UnicodeDecodeError) as exc:
+        raise SceneFileError(f"{path}: not a CSV file: {exc}") from None
+    header = [c.strip().lower() for c in rows[0][1]] if rows else []
     if "delta" not in header or "force" not in header:
         raise SceneFileError(f"{path}: expected a header row with the columns delta,force")
     i, j = header.index("delta"), header.index("force")
+    columns = ",".join(header)
     deltas, forces = [], []
-    for n, r in enumerate(rows[1:], start=2):
+    for n, r in rows[1:]:
+        if len(r) != len(header):
+            raise SceneFileError(
+                f"{path}, line {n}: expected {len(header)} columns ({columns}), got {len(r)}"
+            )
         try:
-            deltas.append(float(r[i]))
-            forces.append(float(r[j]))
-        except (IndexError, ValueError):
+            d, p = float(r[i]), float(r[j])
+        except ValueError:
             raise SceneFileError(f"{path}, line {n}: expected two numbers delta,force") from None
+        if not (math.isfinite(d) and math.isfinite(p)):
+            raise SceneFileError(f"{path}, line {n}: delta and force must be finite numbers")
+        deltas.append(d)
+        forces.append(p)
     return deltas, forces
 
 

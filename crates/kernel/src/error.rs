@@ -16,6 +16,16 @@ pub enum KernelError {
         /// Human-readable valid range, e.g. "in (0, pi]".
         range: Cow<'static, str>,
     },
+    /// A word-valued parameter (a face) that is not one of its words.
+    #[error("invalid {name} = {got:?}: must be {expected}")]
+    InvalidName {
+        /// Name of the parameter, as the user sees it.
+        name: &'static str,
+        /// The word that was passed.
+        got: String,
+        /// The words accepted.
+        expected: &'static str,
+    },
     /// Two arrays that must have the same length do not.
     #[error("length mismatch: {what} ({left} vs {right})")]
     LengthMismatch {

@@ -76,7 +76,9 @@ pub fn domain_err(
 /// A kernel error as the Python exception a user expects.
 pub fn kernel_err(e: KernelError) -> PyErr {
     match e {
-        KernelError::InvalidInput { .. } | KernelError::LengthMismatch { .. } => {
+        KernelError::InvalidInput { .. }
+        | KernelError::InvalidName { .. }
+        | KernelError::LengthMismatch { .. } => {
             PyValueError::new_err(e.to_string())
         }
         KernelError::Numerical(_) => PyRuntimeError::new_err(e.to_string()),

@@ -24,7 +24,9 @@ const GRACE: Duration = Duration::from_millis(500);
 /// A solver error as the Python exception a user expects.
 pub fn solver_err(py: Python<'_>, e: SolverError) -> PyErr {
     match e {
-        SolverError::InvalidInput { .. } => PyValueError::new_err(e.to_string()),
+        SolverError::InvalidInput { .. }
+        | SolverError::InvalidName { .. }
+        | SolverError::Unsupported { .. } => PyValueError::new_err(e.to_string()),
         SolverError::Convergence {
             ref method,
             iterations,
@@ -41,9 +43,11 @@ pub fn solver_err(py: Python<'_>, e: SolverError) -> PyErr {
             to_py(py, attempts).map_or_else(|_| py.None(), Bound::unbind),
         ),
         SolverError::Interrupted => PyKeyboardInterrupt::new_err("solve interrupted"),
-        SolverError::TooLarge { .. } => PyValueError::new_err(format!(
-            "invalid h/tol: {e} (choose a larger h, or a larger tol)"
-        )),
+        // What is left of this error after the solver's checks is the grid
+        // of a given h (too large a rectangle or load names its parameter).
+        SolverError::TooLarge { .. } => {
+            PyValueError::new_err(format!("invalid h: {e} (choose a larger h)"))
+        }
         SolverError::Unreachable {
             tol,
             ref reason,

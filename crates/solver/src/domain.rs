@@ -65,10 +65,10 @@ impl FromStr for Domain {
         match s {
             "auto" => Ok(Domain::Auto),
             "fixed" => Ok(Domain::Fixed),
-            _ => Err(SolverError::InvalidInput {
+            _ => Err(SolverError::InvalidName {
                 name: "domain",
-                value: f64::NAN,
-                range: format!("one of \"auto\", \"fixed\" (got {s:?})"),
+                got: s.to_string(),
+                expected: "one of \"auto\", \"fixed\"",
             }),
         }
     }
@@ -265,6 +265,40 @@ fn edge_error(scene: &Scene, rect: &Rectangle) -> SolverError {
     }
 }
 
+/// A grid too large for the memory budget because the contact region of the
+/// load is large, not because `h` is small (the paper's `S` on this `h`
+/// fits): an error naming the load, as [`edge_error`] names the edge. Any
+/// other error is returned as it is.
+fn load_too_large(scene: &Scene, rect: &Rectangle, h: f64, e: SolverError) -> SolverError {
+    let SolverError::TooLarge { nodes, bytes, budget } = e else {
+        return e;
+    };
+    if matches!(Grid::new(scene.eps, h), Err(SolverError::TooLarge { .. })) {
+        return e;
+    }
+    let (name, value, solved) = match scene.load {
+        Load::Force { force, .. } => ("force", force, " (at the delta solved for it)"),
+        Load::Displacement { delta, .. } => ("delta", delta, ""),
+    };
+    let shape = match &scene.punch {
+        None => format!("a0 = {}, b0 = {}", scene.a0, scene.b0),
+        Some(_) => "the punch's shape".to_string(),
+    };
+    let gib = |b: usize| b as f64 / (1u64 << 30) as f64;
+    SolverError::InvalidInput {
+        name,
+        value,
+        range: format!(
+            "small enough for the contact to fit the memory budget: the region \
+             S0 = {{g > 0}} of this load{solved} with {shape} needs the rectangle {rect}, \
+             whose grid at h = {h} has {nodes} nodes and needs {:.1} GiB, more than the \
+             budget of {:.1} GiB; press less, or take a larger length unit b (spec section 4)",
+            gib(bytes),
+            gib(budget)
+        ),
+    }
+}
+
 /// The error for a contact reaching a side of a rectangle that may not grow.
 fn side_error(scene: &Scene, rect: &Rectangle, gs: &GridSolution) -> Option<SolverError> {
     let t = touched(gs);
@@ -414,7 +448,10 @@ fn auto(
         let result = refine::run_from(
             scene,
             opts,
-            &|h| Grid::on(&a.snap(region(), h), h),
+            &|h| {
+                let rect = a.snap(region(), h);
+                Grid::on(&rect, h).map_err(|e| load_too_large(scene, &rect, h, e))
+            },
             &mut |gs| {
                 let (rect, h) = (gs.grid.rect, gs.grid.h);
                 let need = a.s0(gs.delta, gs.gamma);

@@ -19,6 +19,29 @@ pub enum SolverError {
         /// Human-readable valid range.
         range: String,
     },
+    /// A word-valued option (a method, a domain) that is not one of its words.
+    #[error("invalid {name} = {got:?}: must be {expected}")]
+    InvalidName {
+        /// Name of the option, as the user sees it.
+        name: &'static str,
+        /// The word that was passed.
+        got: String,
+        /// The words accepted.
+        expected: &'static str,
+    },
+    /// Valid input this scene cannot be solved with: `what` is not available
+    /// because `why`; `instead` says what to pass.
+    #[error("{what} is not available for {scene}: {why}; {instead}")]
+    Unsupported {
+        /// The request, e.g. "a solve to tol = 1e-4 with h chosen automatically".
+        what: String,
+        /// The scene it is refused for, e.g. "this flat punch".
+        scene: &'static str,
+        /// Why it is refused.
+        why: String,
+        /// What to do instead.
+        instead: &'static str,
+    },
     /// The iteration stopped without reaching the tolerance.
     #[error(
         "{method} did not converge after {iterations} iterations (residual {residual:e}): {hint}"

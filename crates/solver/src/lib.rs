@@ -208,20 +208,27 @@ fn check(scene: &Scene, opts: &SolveOptions) -> Result<()> {
         });
     }
     if let Some(h) = opts.h {
-        grid::Grid::new(scene.eps, h)?;
+        if let Err(e) = grid::Grid::new(scene.eps, h) {
+            // Too large even on the coarsest grid: the rectangle's fault, not h's.
+            if let SolverError::TooLarge { .. } = e {
+                refine::coarsest_h(scene.eps)?;
+            }
+            return Err(e);
+        }
     }
     // A flat punch's P converges irregularly unless the rim correction holds
     // (crate::rim): refuse a tolerance there rather than promise one.
     if let (Some(p), None) = (&scene.punch, opts.h) {
         if p.is_flat() {
             if let Err(why) = rim::applies(scene) {
-                return Err(SolverError::InvalidInput {
-                    name: "tol",
-                    value: opts.tol,
-                    range: format!(
-                        "not available for this flat punch ({why}; its error estimate would be \
-                         unreliable): pass h"
+                return Err(SolverError::Unsupported {
+                    what: format!("a solve to tol = {:e} with h chosen automatically", opts.tol),
+                    scene: "this flat punch",
+                    why: format!(
+                        "{why}, so the rim correction does not hold, P(h) converges \
+                         irregularly and no error estimate would be reliable"
                     ),
+                    instead: "pass a fixed node spacing h (the solution then has no error estimate)",
                 });
             }
         }

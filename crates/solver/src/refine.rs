@@ -185,12 +185,30 @@ fn halvings_needed(error: f64, tol: f64, order: f64) -> u32 {
 }
 
 /// The coarsest spacing `1/n`, `n >= 8`, for which `2 eps / h` is an integer.
+/// When even that grid exceeds the memory budget, the error names `eps`.
 pub fn coarsest_h(eps: f64) -> Result<f64> {
     for n in 8..=4096 {
         let h = 1.0 / n as f64;
         match Grid::new(eps, h) {
             Ok(_) => return Ok(h),
-            Err(e @ SolverError::TooLarge { .. }) => return Err(e),
+            Err(SolverError::TooLarge {
+                nodes,
+                bytes,
+                budget,
+            }) => {
+                let gib = |b: usize| b as f64 / (1u64 << 30) as f64;
+                return Err(SolverError::InvalidInput {
+                    name: "eps",
+                    value: eps,
+                    range: format!(
+                        "small enough for the memory budget: the rectangle S = {{|x| <= eps, \
+                         |y| <= 1}} on its coarsest grid, h = {h}, has {nodes} nodes and needs \
+                         {:.1} GiB, more than the budget of {:.1} GiB",
+                        gib(bytes),
+                        gib(budget)
+                    ),
+                });
+            }
             Err(_) => {}
         }
     }

@@ -262,9 +262,10 @@ fn cancellation_and_memory_refusal() {
     ));
     let mut wide = scene.clone();
     (wide.eps, wide.lam) = (1e300, f64::INFINITY);
+    // ... and a rectangle too large even on the coarsest grid names eps
     assert!(matches!(
         solve(&wide, &SolveOptions::default()),
-        Err(SolverError::TooLarge { .. })
+        Err(SolverError::InvalidInput { name: "eps", .. })
     ));
     let r = solve(&scene, &at(1.0 / 2048.0));
     assert!(

@@ -52,7 +52,8 @@ def operator_matrix(scene: Scene, x: np.ndarray, y: np.ndarray) -> np.ndarray:
     dy = (Y[:, None] - Y[None, :]) / h
     C = h * _rect_integral(dx - 0.5, dx + 0.5, dy - 0.5, dy + 0.5)
     if math.isfinite(scene.lam):
-        key = (scene.face, scene.alpha, scene.nu, scene.lam, h, nx, ny)
+        # The radii lam + x depend on where the rectangle starts (auto domains differ).
+        key = (scene.face, scene.alpha, scene.nu, scene.lam, float(x[0]), h, nx, ny)
         tab = _KSTAR_CACHE.get(key)
         if tab is None:
             w = Wedge(scene.alpha, scene.nu, scene.face)

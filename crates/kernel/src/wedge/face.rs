@@ -53,10 +53,10 @@ impl FromStr for Face {
             "sliding" | "a" => Ok(Face::Sliding),
             "clamped" | "b" => Ok(Face::Clamped),
             "free" | "c" => Ok(Face::Free),
-            _ => Err(KernelError::InvalidInput {
+            _ => Err(KernelError::InvalidName {
                 name: "face",
-                value: f64::NAN,
-                range: "one of \"sliding\" (A), \"clamped\" (B), \"free\" (C)".into(),
+                got: s.to_string(),
+                expected: "one of \"sliding\" (A), \"clamped\" (B), \"free\" (C)",
             }),
         }
     }

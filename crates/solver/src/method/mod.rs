@@ -63,10 +63,10 @@ impl FromStr for Method {
             "auto" => Ok(Method::Auto),
             "picard" => Ok(Method::Picard),
             "newton" => Ok(Method::Newton),
-            _ => Err(SolverError::InvalidInput {
+            _ => Err(SolverError::InvalidName {
                 name: "method",
-                value: f64::NAN,
-                range: "one of \"auto\", \"picard\", \"newton\"".into(),
+                got: s.to_string(),
+                expected: "one of \"auto\", \"picard\", \"newton\"",
             }),
         }
     }
