@@ -132,7 +132,12 @@ def test_no_contact_is_valid_and_says_so():
 # not the one where the failure was noticed - and reads as a sentence.
 CAUSES = [
     # a load whose contact region needs more than the memory budget names the load
-    ("force too large", lambda: wc.solve(wc.Scene(force=1e6)), ValueError, "invalid force = 1000000"),
+    (
+        "force too large",
+        lambda: wc.solve(wc.Scene(force=1e6)),
+        ValueError,
+        "invalid force = 1000000",
+    ),
     (
         "force too large, half-space, h",
         lambda: wc.solve(wc.Scene(force=1e6, lam=INF), h=0.125),
@@ -147,6 +152,15 @@ CAUSES = [
     ),
     # ... and shows the curvature that makes S0 long
     ("b0 tiny", lambda: wc.solve(wc.Scene(b0=1e-12, lam=INF)), ValueError, "b0 = 0.000000000001"),
+    # ... by its SI key in a physical scene
+    (
+        "physical P too large",
+        lambda: wc.solve(
+            wc.PhysicalScene(G=7e9, nu=0.25, R1=0.04, R2=0.1, a=0.03, b=0.02, c=0.01, P=1e14)
+        ),
+        ValueError,
+        "invalid P = 1e+14 N: must be small enough for the contact to fit the memory budget",
+    ),
     # a rectangle too large even on its coarsest grid names eps
     ("eps too large", lambda: wc.solve(wc.Scene(eps=1e4, lam=INF)), ValueError, "invalid eps"),
     ("eps too large, h", lambda: wc.solve(wc.Scene(eps=1e4, lam=INF), h=0.125), ValueError, "eps"),

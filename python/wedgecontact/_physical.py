@@ -6,6 +6,7 @@ from __future__ import annotations
 import dataclasses
 import json
 import math
+import re
 from typing import TYPE_CHECKING, Any, ClassVar, Dict, List, Optional, Tuple
 
 import numpy as np
@@ -198,7 +199,29 @@ class PhysicalScene:
             if isinstance(e.best, Solution):
                 e.best = PhysicalSolution(self, e.best)
             raise
+        except ValueError as e:
+            raise self._in_si(e) from None
         return PhysicalSolution(self, sol)
+
+    # The dimensionless parameters that the solve's checks may name, and the
+    # SI keys they come from (the others are checked on the SI keys already).
+    _SI_KEYS: ClassVar[Dict[str, Tuple[str, str]]] = {
+        "force": ("P", "N"),
+        "delta": ("delta", "m"),
+        "eps": ("c", "m"),
+    }
+
+    def _in_si(self, e: ValueError) -> ValueError:
+        """``e`` naming the SI key instead of the dimensionless parameter (the
+        dimensionless value kept in the message); other errors unchanged."""
+        m = re.match(r"invalid (force|delta|eps) = ([^:]+): (.*)\Z", str(e), re.S)
+        if type(e) is not ValueError or m is None:
+            return e
+        key, unit = self._SI_KEYS[m.group(1)]
+        return ValueError(
+            f"invalid {key} = {getattr(self, key):.6g} {unit}: {m.group(3)} (dimensionless: "
+            f"{m.group(1)} = {m.group(2)})"
+        )
 
     def _solve_curve(self, scenes: List[Any], warm: bool, **solve_kwargs: Any) -> List[Any]:
         """:meth:`Scene._solve_curve` on the dimensionless scenes, in SI units."""

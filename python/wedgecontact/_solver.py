@@ -284,7 +284,9 @@ class Solution:
     estimate_order : float, convergence order the estimate used (NaN if none).
     force_value : str, what ``force`` is: "finest_grid" (never extrapolated), or
         "rim_corrected" for a bare flat punch: the finest grid's P times
-        sqrt(A / A_h), the base's area over that of its nodes' cells.
+        sqrt(A / A_h), the base's area over that of its nodes' cells (under force
+        control ``force`` is the given one and ``delta`` is the corrected value:
+        the grid's ``delta`` divided by that factor).
     levels : list of (h, P) per grid solved ((h, delta) under force control).
     kernel_tol, residual_tol : float, the kernel and iteration tolerances used.
     timings : dict of seconds (kernel, assembly, iteration, total).

@@ -78,9 +78,7 @@ pub fn kernel_err(e: KernelError) -> PyErr {
     match e {
         KernelError::InvalidInput { .. }
         | KernelError::InvalidName { .. }
-        | KernelError::LengthMismatch { .. } => {
-            PyValueError::new_err(e.to_string())
-        }
+        | KernelError::LengthMismatch { .. } => PyValueError::new_err(e.to_string()),
         KernelError::Numerical(_) => PyRuntimeError::new_err(e.to_string()),
     }
 }

@@ -91,8 +91,11 @@ fn s0_box(scene: &Scene, delta: f64, gamma: f64) -> Option<Box0> {
     if let Some(punch) = &scene.punch {
         return punch_s0_box(punch, delta + gamma * scene.mid(), gamma);
     }
-    let (a0, b0) = (scene.a0, scene.b0);
-    let c = scene.gap(delta, gamma, 0.0, 0.0);
+    quadratic_box(scene.gap(delta, gamma, 0.0, 0.0), gamma, scene.a0, scene.b0)
+}
+
+/// The bounding box of `{c + gamma x - a0 x^2 - b0 y^2 > 0}`; `None` when empty.
+fn quadratic_box(c: f64, gamma: f64, a0: f64, b0: f64) -> Option<Box0> {
     let open = Box0 {
         x_lo: None,
         x_hi: None,
@@ -130,6 +133,16 @@ fn s0_box(scene: &Scene, delta: f64, gamma: f64) -> Option<Box0> {
 /// profile's sub-level box of `c` when `gamma = 0`, and in its base (when
 /// bounded) otherwise; sides left open grow from the paper's `S` as needed.
 fn punch_s0_box(punch: &Profile, c: f64, gamma: f64) -> Option<Box0> {
+    // A tilted paraboloid's S0 is an ellipse, known in closed form (its base
+    // is unbounded: growing from S would take many passes when it is long).
+    if let (&Profile::Paraboloid { a0, b0, x0, y0 }, true) = (punch, gamma != 0.0) {
+        let b = quadratic_box(c + gamma * x0, gamma, a0, b0)?;
+        return Some(Box0 {
+            x_lo: b.x_lo.map(|v| v + x0),
+            x_hi: b.x_hi.map(|v| v + x0),
+            y_half: b.y_half.map(|v| v + y0.abs()),
+        });
+    }
     let b = if gamma == 0.0 {
         punch.sublevel_box(c)?
     } else {
@@ -270,7 +283,12 @@ fn edge_error(scene: &Scene, rect: &Rectangle) -> SolverError {
 /// fits): an error naming the load, as [`edge_error`] names the edge. Any
 /// other error is returned as it is.
 fn load_too_large(scene: &Scene, rect: &Rectangle, h: f64, e: SolverError) -> SolverError {
-    let SolverError::TooLarge { nodes, bytes, budget } = e else {
+    let SolverError::TooLarge {
+        nodes,
+        bytes,
+        budget,
+    } = e
+    else {
         return e;
     };
     if matches!(Grid::new(scene.eps, h), Err(SolverError::TooLarge { .. })) {

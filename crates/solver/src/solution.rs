@@ -15,6 +15,8 @@ pub enum ForceValue {
     FinestGrid,
     /// A flat punch's finest-grid `P` times the rim correction `sqrt(A / A_h)`
     /// ([`crate::rim`]): `Int q dS` of the returned pressure divided by that factor.
+    /// Under force control `P` is the prescribed force (`= Int q dS`) and the
+    /// correction goes to `delta` instead: the grid's `delta` divided by the factor.
     RimCorrected,
 }
 

@@ -431,8 +431,28 @@ impl PhysicalScene {
     /// Convert, solve and convert back.
     pub fn solve(&self, opts: &SolveOptions) -> Result<PhysicalSolution> {
         let scene = self.to_scene()?;
-        let sol = crate::solve(&scene, opts)?;
+        let sol = crate::solve(&scene, opts).map_err(|e| self.in_si(e))?;
         Ok(self.solution_to_si(&sol))
+    }
+
+    /// An error of the dimensionless solve naming a parameter of the load or
+    /// rectangle, named instead by the SI key it comes from (`P`, `delta`,
+    /// `c`), its dimensionless value kept in the message.
+    pub fn in_si(&self, e: SolverError) -> SolverError {
+        let SolverError::InvalidInput { name, value, range } = e else {
+            return e;
+        };
+        let (key, si) = match name {
+            "force" => ("P", self.force.unwrap_or(f64::NAN)),
+            "delta" => ("delta", self.delta.unwrap_or(f64::NAN)),
+            "eps" => ("c", self.c),
+            _ => return SolverError::InvalidInput { name, value, range },
+        };
+        SolverError::InvalidInput {
+            name: key,
+            value: si,
+            range: format!("{range} (dimensionless: {name} = {value})"),
+        }
     }
 }
 

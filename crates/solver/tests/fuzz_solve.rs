@@ -38,7 +38,10 @@ fn deep() -> bool {
 }
 
 fn cases() -> u32 {
-    match std::env::var("PROPTEST_CASES").ok().and_then(|s| s.parse().ok()) {
+    match std::env::var("PROPTEST_CASES")
+        .ok()
+        .and_then(|s| s.parse().ok())
+    {
         Some(n) => n,
         None if deep() => 400,
         None => 24,
@@ -51,12 +54,7 @@ fn log_uniform(lo: f64, hi: f64) -> impl Strategy<Value = f64> {
 }
 
 fn face_and_alpha() -> impl Strategy<Value = (Face, f64)> {
-    prop_oneof![
-        Just(Face::Sliding),
-        Just(Face::Clamped),
-        Just(Face::Free)
-    ]
-    .prop_flat_map(|face| {
+    prop_oneof![Just(Face::Sliding), Just(Face::Clamped), Just(Face::Free)].prop_flat_map(|face| {
         let (lo, hi) = match face {
             Face::Free => (FREE_ALPHA_MIN, 2.0 * PI - 1e-12),
             _ => (ALPHA_MIN, PI),
@@ -122,10 +120,7 @@ fn case() -> impl Strategy<Value = (Scene, SolveOptions)> {
         } else {
             vec![0.25, 0.125]
         };
-        let opts = prop_oneof![
-            prop::sample::select(hs).prop_map(Some),
-            Just(None)
-        ];
+        let opts = prop_oneof![prop::sample::select(hs).prop_map(Some), Just(None)];
         let tol = log_uniform(if deep() { 1e-4 } else { 1e-3 }, 0.5);
         (
             (nu, lam, compliance, beta, curv(), curv()),
@@ -171,8 +166,16 @@ fn case() -> impl Strategy<Value = (Scene, SolveOptions)> {
 /// `Int over [x1,x2] x [y1,y2]` of `1/sqrt(x^2 + y^2)`.
 fn rect_integral(x1: f64, x2: f64, y1: f64, y2: f64) -> f64 {
     let f = |x: f64, y: f64| {
-        let a = if x == 0.0 { 0.0 } else { x * (y / x.abs()).asinh() };
-        let b = if y == 0.0 { 0.0 } else { y * (x / y.abs()).asinh() };
+        let a = if x == 0.0 {
+            0.0
+        } else {
+            x * (y / x.abs()).asinh()
+        };
+        let b = if y == 0.0 {
+            0.0
+        } else {
+            y * (x / y.abs()).asinh()
+        };
         a + b
     };
     f(x2, y2) - f(x1, y2) - f(x2, y1) + f(x1, y1)
@@ -223,6 +226,7 @@ fn check(s: &Scene, opts: &SolveOptions, sol: &Solution) -> std::result::Result<
     }
     let psum: f64 = q.iter().sum::<f64>() * h * h;
     let mut p_expected = psum;
+    let mut delta_grid = sol.delta;
     if sol.force_value == ForceValue::RimCorrected {
         let Some(Profile::FlatCircle { radius, .. }) = &s.punch else {
             return Err("rim correction without a flat punch".into());
@@ -230,10 +234,18 @@ fn check(s: &Scene, opts: &SolveOptions, sol: &Solution) -> std::result::Result<
         let n_base = (0..nx * ny)
             .filter(|&p| height(s, sol.x[p % nx], sol.y[p / nx]).is_finite())
             .count();
-        p_expected *= (PI * radius * radius / (n_base as f64 * h * h)).sqrt();
+        let factor = (PI * radius * radius / (n_base as f64 * h * h)).sqrt();
+        // Under force control the factor divides delta instead of multiplying P.
+        match s.load {
+            Load::Force { .. } => delta_grid *= factor,
+            Load::Displacement { .. } => p_expected *= factor,
+        }
     }
     if (p_expected - sol.force).abs() > 1e-12 * p_expected.max(sol.force) {
-        return Err(format!("P = {} but sum q h^2 gives {p_expected}", sol.force));
+        return Err(format!(
+            "P = {} but sum q h^2 gives {p_expected}",
+            sol.force
+        ));
     }
     let mid = if s.lam.is_finite() { s.lam } else { 0.0 };
     match s.load {
@@ -265,7 +277,7 @@ fn check(s: &Scene, opts: &SolveOptions, sol: &Solution) -> std::result::Result<
         .map(|p| {
             let (x, y) = xy(p);
             let rot = if s.lam.is_finite() { s.lam + x } else { x };
-            sol.delta + sol.gamma * rot - height(s, x, y)
+            delta_grid + sol.gamma * rot - height(s, x, y)
         })
         .collect();
     let wedge = if s.lam.is_finite() {
@@ -283,7 +295,10 @@ fn check(s: &Scene, opts: &SolveOptions, sol: &Solution) -> std::result::Result<
             let (dx, dy) = ((xp - xt) / h, (yp - yt) / h);
             let mut c = h * rect_integral(dx - 0.5, dx + 0.5, dy - 0.5, dy + 0.5);
             if let Some(w) = &wedge {
-                c += h * h * w.k_star(s.lam + xp, s.lam + xt, yp - yt).map_err(|e| e.to_string())?;
+                c += h
+                    * h
+                    * w.k_star(s.lam + xp, s.lam + xt, yp - yt)
+                        .map_err(|e| e.to_string())?;
             }
             if p == t {
                 diag[p] = c;

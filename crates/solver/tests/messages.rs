@@ -1,7 +1,9 @@
 //! Issue 19, item 6: every error names its cause - the parameter that is
 //! wrong, not the one the failure was noticed in - and reads as a sentence.
 
-use wedgecontact_solver::{solve, Domain, Face, Load, Method, Profile, Scene, SolveOptions, SolverError};
+use wedgecontact_solver::{
+    solve, Domain, Face, Load, Method, Profile, Scene, SolveOptions, SolverError,
+};
 
 fn at(h: f64) -> SolveOptions {
     SolveOptions {
@@ -21,7 +23,9 @@ fn force(f: f64) -> Scene {
 }
 
 /// The name and message of an `InvalidInput`, or a panic naming what came instead.
-fn invalid(r: wedgecontact_solver::Result<wedgecontact_solver::Solution>) -> (&'static str, String) {
+fn invalid(
+    r: wedgecontact_solver::Result<wedgecontact_solver::Solution>,
+) -> (&'static str, String) {
     match r {
         Err(e @ SolverError::InvalidInput { name, .. }) => (name, e.to_string()),
         other => panic!("expected InvalidInput, got {other:?}"),
@@ -44,7 +48,10 @@ fn a_load_too_large_for_the_budget_names_the_load() {
     ] {
         let (name, m) = invalid(solve(&scene, &opts));
         assert_eq!(name, "force", "{m}");
-        assert!(m.contains("invalid force = 1000000") && m.contains("memory budget"), "{m}");
+        assert!(
+            m.contains("invalid force = 1000000") && m.contains("memory budget"),
+            "{m}"
+        );
         assert!(!m.contains("h/tol"), "{m}");
     }
     let mut s = Scene::table1(Face::Sliding, 0.3);
@@ -95,7 +102,10 @@ fn a_coated_flat_punch_with_tol_says_why_and_what_to_pass() {
     assert!(matches!(e, SolverError::Unsupported { .. }), "{e:?}");
     // Was "invalid tol = 0.0001: must be not available for this flat punch".
     assert!(!m.contains("must be not"), "{m}");
-    assert!(m.contains("coated") && m.contains("pass a fixed node spacing h"), "{m}");
+    assert!(
+        m.contains("coated") && m.contains("pass a fixed node spacing h"),
+        "{m}"
+    );
     // With h it solves.
     assert!(solve(&s, &at(0.125)).is_ok());
 }
@@ -107,7 +117,10 @@ fn unknown_words_are_quoted_not_nan() {
     let m = e.to_string();
     assert!(m.contains("\"gauss\"") && !m.contains("NaN"), "{m}");
     let m = "Fixed".parse::<Domain>().unwrap_err().to_string();
-    assert!(m.contains("domain = \"Fixed\"") && !m.contains("NaN"), "{m}");
+    assert!(
+        m.contains("domain = \"Fixed\"") && !m.contains("NaN"),
+        "{m}"
+    );
     let m = "glued".parse::<Face>().unwrap_err().to_string();
     assert!(m.contains("face = \"glued\"") && !m.contains("NaN"), "{m}");
 }
@@ -122,12 +135,43 @@ fn invalid_input_messages_read_as_sentences() {
             cases.push(e);
         }
     };
-    push(Scene { beta: 1.0, ..base.clone() }, at(0.125));
-    push(Scene { lam: 0.4, ..base.clone() }, at(0.125));
-    push(Scene { compliance: -1.0, ..base.clone() }, at(0.125));
+    push(
+        Scene {
+            beta: 1.0,
+            ..base.clone()
+        },
+        at(0.125),
+    );
+    push(
+        Scene {
+            lam: 0.4,
+            ..base.clone()
+        },
+        at(0.125),
+    );
+    push(
+        Scene {
+            compliance: -1.0,
+            ..base.clone()
+        },
+        at(0.125),
+    );
     push(base.clone(), at(0.3));
-    push(base.clone(), SolveOptions { tol: 0.0, ..Default::default() });
-    push(base.clone(), SolveOptions { max_iter: 0, h: Some(0.125), ..Default::default() });
+    push(
+        base.clone(),
+        SolveOptions {
+            tol: 0.0,
+            ..Default::default()
+        },
+    );
+    push(
+        base.clone(),
+        SolveOptions {
+            max_iter: 0,
+            h: Some(0.125),
+            ..Default::default()
+        },
+    );
     push(force(0.0), at(0.125));
     assert_eq!(cases.len(), 7);
     for e in cases {
