@@ -14,9 +14,13 @@ punch), the prescribed force and centre - or raises a typed error
 ``ToleranceError``, or ``MemoryError``), within a deadline.
 
 Profiles: the default runs in about half a minute (bounded ``max_examples``,
-coarse ``h``). ``WEDGECONTACT_FUZZ=deep`` runs ten times the examples and adds
-``h = 1/16`` and smaller ``tol``; ``WEDGECONTACT_FUZZ_EXAMPLES=N`` sets the
-number of examples of each test explicitly.
+``h >= 1/8``, ``tol >= 0.05``, and contacts of moderate size: curvatures
+``>= 0.05``, ``delta <= 0.5``, ``force <= 0.1``, since a large contact on a
+sharp wedge costs tens of seconds). ``WEDGECONTACT_FUZZ=deep`` runs ten times
+the examples over the whole range (curvatures 0, 1e-3 and negative,
+``delta`` to 50, ``force`` to 1e6, ``h = 1/16``, ``tol`` down to 1e-4) with a
+60 s deadline a case; ``WEDGECONTACT_FUZZ_EXAMPLES=N`` sets the number of
+examples explicitly.
 """
 
 from __future__ import annotations
@@ -43,7 +47,18 @@ from wedgecontact.study.checks import operator_matrix
 LAM_GAP_MIN = 1e-4
 
 DEEP = os.environ.get("WEDGECONTACT_FUZZ", "") == "deep"
-EXAMPLES = int(os.environ.get("WEDGECONTACT_FUZZ_EXAMPLES", "0")) or (400 if DEEP else 40)
+EXAMPLES = int(os.environ.get("WEDGECONTACT_FUZZ_EXAMPLES", "0")) or (400 if DEEP else 30)
+# The default profile's bounds on the size of the contact (see the docstring).
+CURV_MIN = -0.1 if DEEP else 0.05
+DELTA_MAX = 50.0 if DEEP else 0.5
+FORCE_MAX = 1e6 if DEEP else 0.1
+
+
+def curvatures(typical: float) -> st.SearchStrategy[float]:
+    special = [typical, 0.0, 1e-3] if DEEP else [typical]
+    return st.one_of(st.sampled_from(special), st.floats(CURV_MIN, 2.0))
+
+
 # A case (one solve and its dense check) that takes longer than this fails.
 DEADLINE = timedelta(seconds=60 if DEEP else 20)
 
@@ -79,9 +94,7 @@ def punches(draw: Any, eps: float) -> Optional[wc.Punch]:
     x0 = draw(st.one_of(st.just(0.0), st.floats(-0.6 * eps, 0.6 * eps)))
     y0 = draw(st.one_of(st.just(0.0), st.floats(-0.6, 0.6)))
     if kind == "paraboloid":
-        return wc.Punch.paraboloid(
-            draw(st.floats(0.0, 2.0)), draw(st.floats(0.0, 2.0)), x0=x0, y0=y0
-        )
+        return wc.Punch.paraboloid(draw(curvatures(0.3)), draw(curvatures(0.05)), x0=x0, y0=y0)
     if kind == "flat_circle":
         return wc.Punch.flat_circle(draw(st.floats(0.05, 0.6)) * eps, x0=x0, y0=y0)
     if kind == "flat_rectangle":
@@ -119,15 +132,15 @@ def scenes(draw: Any) -> Dict[str, Any]:
             st.one_of(st.just(0.0), log_uniform(1e-300, 1e300), log_uniform(1e-3, 10.0))
         ),
         "beta": draw(st.one_of(st.sampled_from([1e-6, 0.4, 1.0 - 1e-9]), st.floats(0.01, 0.99))),
-        "a0": draw(st.one_of(st.sampled_from([0.3, 0.0, 1e-3]), st.floats(-0.1, 2.0))),
-        "b0": draw(st.one_of(st.sampled_from([0.05, 0.0, 1e-3]), st.floats(-0.1, 2.0))),
+        "a0": draw(curvatures(0.3)),
+        "b0": draw(curvatures(0.05)),
         "punch": draw(punches(eps)),
     }
     if draw(st.booleans()):
-        kw["delta"] = draw(st.one_of(st.floats(-0.05, 0.3), log_uniform(1e-12, 50.0)))
+        kw["delta"] = draw(st.one_of(st.floats(-0.05, 0.3), log_uniform(1e-12, DELTA_MAX)))
         kw["gamma"] = draw(st.one_of(st.just(0.0), st.floats(-0.1, 0.1)))
     else:
-        kw["force"] = draw(log_uniform(1e-12, 1e6))
+        kw["force"] = draw(log_uniform(1e-12, FORCE_MAX))
         if draw(st.booleans()):
             mid = 0.0 if math.isinf(kw["lam"]) else kw["lam"]
             kw["center"] = mid + draw(st.floats(-0.9, 0.9)) * eps
@@ -136,7 +149,7 @@ def scenes(draw: Any) -> Dict[str, Any]:
 
 def options() -> st.SearchStrategy[Dict[str, Any]]:
     hs = [0.25, 0.125, 0.0625] if DEEP else [0.25, 0.125]
-    tols = log_uniform(1e-4 if DEEP else 2e-2, 0.5)
+    tols = log_uniform(1e-4 if DEEP else 5e-2, 0.5)
     return st.one_of(
         st.sampled_from(hs).map(lambda h: {"h": h}),
         tols.map(lambda t: {"tol": t}),

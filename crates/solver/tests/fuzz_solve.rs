@@ -8,8 +8,11 @@
 //! `w = 0` where `q > 0`, `P = sum q h^2`, the prescribed force and centre -
 //! or a typed error, within a deadline.
 //!
-//! Default: 24 cases at `h >= 1/8` (a few seconds in release). Set
-//! `WEDGECONTACT_FUZZ=deep` for 400 cases with `h = 1/16` and smaller `tol`,
+//! Default: 24 cases at `h >= 1/8`, `tol >= 0.05`, and contacts of moderate
+//! size (curvatures `>= 0.05`, `delta <= 0.5`, `force <= 0.1`: a large
+//! contact on a sharp wedge costs tens of seconds). Set
+//! `WEDGECONTACT_FUZZ=deep` for 400 cases over the whole range (curvatures 0
+//! and negative, `delta` to 50, `force` to 1e6, `h = 1/16`, `tol` to 1e-4),
 //! or `PROPTEST_CASES=N` for N cases.
 
 use proptest::prelude::*;
@@ -102,15 +105,23 @@ fn case() -> impl Strategy<Value = (Scene, SolveOptions)> {
             log_uniform(1e-3, 10.0)
         ];
         let beta = prop_oneof![Just(1e-6), Just(1.0 - 1e-9), 0.01..0.99f64];
-        let curv = || prop_oneof![Just(0.0), Just(0.3), -0.1..2.0f64];
+        let big = deep();
+        let curv = move || {
+            if big {
+                prop_oneof![Just(0.0), Just(0.3), -0.1..2.0f64].boxed()
+            } else {
+                prop_oneof![Just(0.3), 0.05..2.0f64].boxed()
+            }
+        };
+        let (delta_max, force_max) = if big { (50.0, 1e6) } else { (0.5, 0.1) };
         let load = prop_oneof![
             (
-                prop_oneof![-0.05..0.3f64, log_uniform(1e-12, 50.0)],
+                prop_oneof![-0.05..0.3f64, log_uniform(1e-12, delta_max)],
                 prop_oneof![Just(0.0), -0.1..0.1f64]
             )
                 .prop_map(|(delta, gamma)| Load::Displacement { delta, gamma }),
             (
-                log_uniform(1e-12, 1e6),
+                log_uniform(1e-12, force_max),
                 prop_oneof![Just(None), (-0.9..0.9f64).prop_map(Some)]
             )
                 .prop_map(|(force, center)| Load::Force { force, center }),
@@ -121,7 +132,7 @@ fn case() -> impl Strategy<Value = (Scene, SolveOptions)> {
             vec![0.25, 0.125]
         };
         let opts = prop_oneof![prop::sample::select(hs).prop_map(Some), Just(None)];
-        let tol = log_uniform(if deep() { 1e-4 } else { 1e-3 }, 0.5);
+        let tol = log_uniform(if big { 1e-4 } else { 5e-2 }, 0.5);
         (
             (nu, lam, compliance, beta, curv(), curv()),
             (load, punch(eps), opts, tol),
