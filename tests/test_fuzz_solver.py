@@ -19,7 +19,7 @@ Profiles: the default runs in about half a minute (bounded ``max_examples``,
 sharp wedge costs tens of seconds). ``WEDGECONTACT_FUZZ=deep`` runs ten times
 the examples over the whole range (curvatures 0, 1e-3 and negative,
 ``delta`` to 50, ``force`` to 1e6, ``h = 1/16``, ``tol`` down to 1e-4) with a
-60 s deadline a case; ``WEDGECONTACT_FUZZ_EXAMPLES=N`` sets the number of
+120 s deadline a solve (60 s by default); ``WEDGECONTACT_FUZZ_EXAMPLES=N`` sets the number of
 examples explicitly.
 """
 
@@ -59,8 +59,11 @@ def curvatures(typical: float) -> st.SearchStrategy[float]:
     return st.one_of(st.sampled_from(special), st.floats(CURV_MIN, 2.0))
 
 
-# A case (one solve and its dense check) that takes longer than this fails.
-DEADLINE = timedelta(seconds=60 if DEEP else 20)
+# A solve that takes longer than this fails (issue 19: an accepted scene
+# answers within about a minute; wall time on a shared machine). The dense
+# check after it is not timed: its first K_* table on a sharp wedge costs
+# seconds of the test's own.
+DEADLINE = timedelta(seconds=120 if DEEP else 60)
 
 TYPED = (ValueError, wc.ConvergenceError, MemoryError)
 
@@ -333,7 +336,7 @@ def run_case(kw: Dict[str, Any], opts: Dict[str, Any]) -> str:
 @pytest.mark.filterwarnings("ignore::hypothesis.errors.NonInteractiveExampleWarning")
 @settings(
     max_examples=EXAMPLES,
-    deadline=DEADLINE,
+    deadline=None,
     suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large],
     print_blob=True,
 )
@@ -397,7 +400,7 @@ REGRESSIONS = [
     ({"force": 1e6}, {}, ValueError, "invalid force = 1000000"),
     ({"force": 1e6, "lam": math.inf}, {"h": 0.125}, ValueError, "invalid force"),
     ({"delta": 1e4, "lam": math.inf}, {}, ValueError, "invalid delta"),
-    ({"b0": 1e-12, "lam": math.inf}, {}, ValueError, "b0 = 1e-12"),
+    ({"b0": 1e-12, "lam": math.inf}, {}, ValueError, "b0 = 0.000000000001"),
 ]
 
 

@@ -30,8 +30,9 @@ use wedgecontact_solver::{
 /// coordinator sets 1e-9.
 const LAM_GAP_MIN: f64 = 1e-4;
 
-/// A case slower than this fails.
-const DEADLINE: Duration = Duration::from_secs(30);
+/// A solve slower than this fails (issue 19: an accepted scene answers
+/// within about a minute; wall time on a shared machine).
+const DEADLINE: Duration = Duration::from_secs(60);
 
 /// Largest grid checked against the dense operator.
 const DENSE_MAX_NODES: usize = 1500;
