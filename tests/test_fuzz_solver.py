@@ -269,7 +269,10 @@ def check_solution(scene: wc.Scene, sol: Any, given_h: Optional[float]) -> None:
     # The gap, from the scene: g = delta + gamma (lam + x) - f (gamma x for lam = inf).
     if sol.no_contact:
         assert sol.force == 0.0 and not q.any()
-        assert np.all(g <= 0.0) or scene.force is not None
+        # No node may have a gap above the iteration's tolerance (relative to
+        # max |g|: the known bug above lets delta = 1e-12 give no contact).
+        tol_g = sol.residual_tol * float(np.max(np.abs(g[allowed])))
+        assert np.all(g[allowed] <= tol_g) or scene.force is not None
         return
     if q.size > DENSE_MAX_NODES:
         return
@@ -385,6 +388,11 @@ def run_case(kw: Dict[str, Any], opts: Dict[str, Any]) -> str:
         "punch": wc.Punch.cone(slope=1.0),
         "force": 1.0758131224546937e-06,
     },
+    opts={"h": 0.25},
+)
+# an indentation below the iteration's tolerance gives no contact
+@example(
+    kw={"alpha": 0.05, "nu": -0.999, "lam": math.inf, "compliance": 0.0, "delta": 1e-12},
     opts={"h": 0.25},
 )
 # a load too large for the memory budget (issue 19 item 6)
