@@ -18,44 +18,24 @@ pub mod newton;
 mod params;
 pub mod picard;
 mod precond;
-mod report;
 
-pub use driver::{Outcome, Termination};
+pub use driver::Outcome;
 pub use params::{NewtonParams, Params, PicardParams};
-pub use report::{Attempt, Scheme};
+// The tolerance budget owns it (crate::base::budget); the public path stays here.
+pub use crate::base::budget::RESIDUAL_TOL;
+// The report types live below every layer (crate::report); their public paths stay here.
+pub use crate::report::{Attempt, Method, Scheme, Termination};
 
-use serde::{Deserialize, Serialize};
 use std::str::FromStr;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::Arc;
 use wedgecontact_kernel::Par;
 
-use crate::error::{Result, SolverError};
+use crate::base::error::{Result, SolverError};
 use crate::operator::Operator;
 
-/// Relative residual of the complementarity problem every result reaches at
-/// least (tighter for very small `tol`: [`crate::budget::residual_tol`]).
-pub const RESIDUAL_TOL: f64 = 1e-10;
-
-/// Which iteration to run.
-///
-/// ```
-/// use wedgecontact_solver::Method;
-/// assert_eq!("newton".parse::<Method>().unwrap(), Method::Newton);
-/// assert!("gauss".parse::<Method>().is_err());
-/// ```
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
-#[serde(rename_all = "lowercase")]
-pub enum Method {
-    /// Bare method for `A = 0`; otherwise a contraction estimate picks, with fallback.
-    #[default]
-    Auto,
-    /// Successive approximations `v <- g - C q(v)` (needs `A > 0`).
-    Picard,
-    /// Newton on `v + C q(v) = g` (`A > 0`), active-set Newton (`A = 0`).
-    Newton,
-}
-
+// Here rather than beside the enum (report/attempt.rs): parsing fails with a SolverError,
+// a layer above the report data.
 impl FromStr for Method {
     type Err = SolverError;
     fn from_str(s: &str) -> Result<Self> {
@@ -69,16 +49,6 @@ impl FromStr for Method {
                 expected: "one of \"auto\", \"picard\", \"newton\"",
             }),
         }
-    }
-}
-
-impl std::fmt::Display for Method {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.pad(match self {
-            Method::Auto => "auto",
-            Method::Picard => "picard",
-            Method::Newton => "newton",
-        })
     }
 }
 
@@ -265,6 +235,17 @@ impl Problem<'_> {
         }
         best
     }
+}
+
+/// Estimated contraction constant `L` of the undamped Picard map (infinite for `A = 0`).
+pub fn contraction_estimate(prob: &Problem) -> f64 {
+    if prob.compliance <= 0.0 {
+        return f64::INFINITY;
+    }
+    let (a, b0) = (prob.compliance, 1.0 / prob.beta);
+    let gmax = prob.g_max().max(0.0);
+    let dq = b0 * (gmax / a).powf(b0 - 1.0) / a;
+    prob.op.norm_inf() * dq
 }
 
 /// Jacobi-preconditioned conjugate gradients for an SPD operator restricted to
