@@ -15,6 +15,9 @@
 //! and negative, `delta` to 50, `force` to 1e6, `h = 1/16`, `tol` to 1e-4),
 //! or `PROPTEST_CASES=N` for N cases.
 
+// Index loops mirror the formulas (nodes p, t of the dense operator).
+#![allow(clippy::needless_range_loop)]
+
 use proptest::prelude::*;
 use std::f64::consts::{FRAC_PI_2, PI};
 use std::time::{Duration, Instant};

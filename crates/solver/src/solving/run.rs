@@ -100,13 +100,17 @@ fn check(scene: &Scene, opts: &SolveOptions) -> Result<()> {
         if p.is_flat() {
             if let Err(why) = rim::applies(scene) {
                 return Err(SolverError::Unsupported {
-                    what: format!("a solve to tol = {:e} with h chosen automatically", opts.tol),
+                    what: format!(
+                        "a solve to tol = {:e} with h chosen automatically",
+                        opts.tol
+                    ),
                     scene: "this flat punch",
                     why: format!(
                         "{why}, so the rim correction does not hold, P(h) converges \
                          irregularly and no error estimate would be reliable"
                     ),
-                    instead: "pass a fixed node spacing h (the solution then has no error estimate)",
+                    instead:
+                        "pass a fixed node spacing h (the solution then has no error estimate)",
                 });
             }
         }
