@@ -361,9 +361,9 @@ pub fn identifiability_err(
 /// A kernel error as the Python exception a user expects.
 pub fn kernel_err(e: KernelError) -> PyErr {
     match e {
-        KernelError::InvalidInput { .. } | KernelError::LengthMismatch { .. } => {
-            PyValueError::new_err(e.to_string())
-        }
+        KernelError::InvalidInput { .. }
+        | KernelError::InvalidName { .. }
+        | KernelError::LengthMismatch { .. } => PyValueError::new_err(e.to_string()),
         KernelError::Numerical(_) => PyRuntimeError::new_err(e.to_string()),
     }
 }

@@ -129,10 +129,10 @@ impl FromStr for Domain {
         match s {
             "auto" => Ok(Domain::Auto),
             "fixed" => Ok(Domain::Fixed),
-            _ => Err(SolverError::InvalidInput {
+            _ => Err(SolverError::InvalidName {
                 name: "domain",
-                value: f64::NAN,
-                range: format!("one of \"auto\", \"fixed\" (got {s:?})"),
+                got: s.to_string(),
+                expected: "one of \"auto\", \"fixed\"",
             }),
         }
     }

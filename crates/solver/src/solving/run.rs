@@ -89,20 +89,31 @@ fn check(scene: &Scene, opts: &SolveOptions) -> Result<()> {
         });
     }
     if let Some(h) = opts.h {
-        grid::Grid::new(scene.eps, h)?;
+        if let Err(e) = grid::Grid::new(scene.eps, h) {
+            // Too large even on the coarsest grid: the rectangle's fault, not h's.
+            if let SolverError::TooLarge { .. } = e {
+                super::refine::coarsest_h(scene.eps)?;
+            }
+            return Err(e);
+        }
     }
     // A flat punch's P converges irregularly unless the rim correction holds
     // (crate::solving::rim): refuse a tolerance there rather than promise one.
     if let (Some(p), None) = (&scene.punch, opts.h) {
         if p.is_flat() {
             if let Err(why) = rim::applies(scene) {
-                return Err(SolverError::InvalidInput {
-                    name: "tol",
-                    value: opts.tol,
-                    range: format!(
-                        "not available for this flat punch ({why}; its error estimate would be \
-                         unreliable): pass h"
+                return Err(SolverError::Unsupported {
+                    what: format!(
+                        "a solve to tol = {:e} with h chosen automatically",
+                        opts.tol
                     ),
+                    scene: "this flat punch",
+                    why: format!(
+                        "{why}, so the rim correction does not hold, P(h) converges \
+                         irregularly and no error estimate would be reliable"
+                    ),
+                    instead:
+                        "pass a fixed node spacing h (the solution then has no error estimate)",
                 });
             }
         }
@@ -115,7 +126,27 @@ impl PhysicalScene {
     /// Convert, solve and convert back.
     pub fn solve(&self, opts: &SolveOptions) -> Result<PhysicalSolution> {
         let scene = self.to_scene()?;
-        let sol = crate::solve(&scene, opts)?;
+        let sol = crate::solve(&scene, opts).map_err(|e| self.in_si(e))?;
         Ok(self.solution_to_si(&sol))
+    }
+
+    /// An error of the dimensionless solve naming a parameter of the load or
+    /// rectangle, named instead by the SI key it comes from (`P`, `delta`,
+    /// `c`), its dimensionless value kept in the message.
+    pub fn in_si(&self, e: SolverError) -> SolverError {
+        let SolverError::InvalidInput { name, value, range } = e else {
+            return e;
+        };
+        let (key, si) = match name {
+            "force" => ("P", self.force.unwrap_or(f64::NAN)),
+            "delta" => ("delta", self.delta.unwrap_or(f64::NAN)),
+            "eps" => ("c", self.c),
+            _ => return SolverError::InvalidInput { name, value, range },
+        };
+        SolverError::InvalidInput {
+            name: key,
+            value: si,
+            range: format!("{range} (dimensionless: {name} = {value})"),
+        }
     }
 }
