@@ -8,6 +8,7 @@ from typing import Any, List, Optional
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from . import _repr
 from ._arrays import as_real_array
 from ._scene import SceneLike
 
@@ -31,6 +32,8 @@ class Curve:
     error_estimate: NDArray[np.float64]
     method: List[str]
     solutions: List[Any]
+
+    _repr_html_ = _repr.curve_html  # Jupyter: the points and P(delta)
 
     def __len__(self) -> int:
         return len(self.force)

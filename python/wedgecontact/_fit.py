@@ -14,6 +14,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from . import _repr
 from ._arrays import as_real, as_real_array
 from ._physical import PhysicalScene
 from ._scene import SceneLike
@@ -69,6 +70,8 @@ class CoatingFit:
     error_estimate: float
     residual_std: float
     units: str
+
+    _repr_html_ = _repr.fit_html  # Jupyter: A, beta with errors; data against fit
 
     def to_dict(self) -> dict[str, Any]:
         """Plain JSON-safe data (NaN as None; the scene as its JSON object)."""

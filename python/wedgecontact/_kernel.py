@@ -34,11 +34,13 @@ def bessel_k_imag(nu: ArrayLike, x: ArrayLike, scaled: bool = False) -> FloatOrA
         If true, return ``exp(pi |nu| / 2) K_{i nu}(x)``, which stays
         representable where ``K_{i nu}(x)`` underflows (large ``nu``, ``x < nu``).
 
+    Notes
+    -----
     ``nu`` and ``x`` broadcast like numpy ufunc arguments; the result is a float64
     array of the broadcast shape, or a Python float if both are scalars.
 
     Accuracy: on that domain (TOMS 831's) the scaled value is within 5e-14
-    (measured 7e-15) of Arb, relative to ``max(|value|, envelope)`` with the
+    of Arb (``crates/kernel/tests/bessel_reference.rs``), relative to ``max(|value|, envelope)`` with the
     envelope ``sqrt(2 pi) (nu^2 - x^2 + nu^(4/3))^(-1/4)`` where ``x < nu``.
     Values below the double range (``x >~ |nu| + 708``) come out as 0 or subnormal.
 

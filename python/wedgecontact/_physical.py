@@ -11,7 +11,7 @@ from typing import TYPE_CHECKING, Any, ClassVar, Dict, List, Optional, Tuple
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from . import _core
+from . import _core, _repr
 from ._arrays import (
     DomainArg,
     FloatOrArray,
@@ -62,6 +62,8 @@ class PhysicalScene:
     face, alpha
         As in :class:`Scene`.
 
+    Notes
+    -----
     The dimensionless scene is ``to_scene()``; ``wc.solve(physical_scene)``
     returns a :class:`PhysicalSolution` (SI units, with the dimensionless
     solution in ``.dimensionless``). Invalid values raise ValueError naming the key.
@@ -261,6 +263,8 @@ class PhysicalSolution:
     half_space: bool
     length_scale: float
     pressure_scale: float
+
+    _repr_html_ = _repr.physical_solution_html  # Jupyter: SI figures and a pressure picture
 
     def __init__(self, scene: PhysicalScene, sol: Solution) -> None:
         self._raw = scene._native.solution_to_si(sol._raw)

@@ -10,7 +10,7 @@ from typing import Any, ClassVar, Dict, List, Optional, Tuple
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from . import _core
+from . import _core, _repr
 from ._arrays import (
     DomainArg,
     FloatOrArray,
@@ -77,6 +77,8 @@ class Scene:
         ``a0``, ``b0`` (which are ignored when a punch is given). Flat bases
         must lie strictly inside ``S``; no bounded base may reach the edge.
 
+    Notes
+    -----
     The defaults are the scene of the paper's Table 1 with ``A = 0.3``.
     Invalid values raise ValueError naming the parameter and its valid range.
     """
@@ -315,6 +317,8 @@ class Solution:
     residual_tol: float
     timings: Dict[str, float]
     no_contact: bool
+
+    _repr_html_ = _repr.solution_html  # Jupyter: key figures and a pressure picture
 
     def __init__(self, raw: Any, scene: Optional[Scene] = None) -> None:
         self._raw = raw
