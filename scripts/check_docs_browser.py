@@ -40,7 +40,7 @@ PAGES = {
 # Run in the page after load: what the checks need.
 PROBE = r"""
 (() => {
-  const main = document.querySelector("article") || document.body;
+  const main = document.body;  // the navigation and table of contents too
   const clone = main.cloneNode(true);
   clone.querySelectorAll("pre, code, .katex").forEach(e => e.remove());
   const text = clone.innerText;

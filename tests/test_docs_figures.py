@@ -88,3 +88,25 @@ def test_table1_json_is_current():
         assert old["h"] == new["h"]
         for a, b in zip(old["q"], new["q"]):
             assert (a or 0.0) == pytest.approx(b or 0.0, rel=1e-6, abs=1e-9)
+
+
+def test_the_docs_build_fails_on_an_unknown_placeholder():
+    pytest.importorskip("mkdocs")
+    from mkdocs.exceptions import PluginError
+
+    spec = importlib.util.spec_from_file_location(
+        "mkdocs_hooks", ROOT / "scripts" / "mkdocs_hooks.py"
+    )
+    assert spec is not None and spec.loader is not None
+    hooks = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(hooks)
+    hooks._figures.update(figs.figures())
+
+    class Page:
+        class file:
+            src_uri = "x.md"
+
+    filled = hooks.on_page_markdown("cases: {{ fig.honesty_cases }}", Page, None, None)
+    assert filled == f"cases: {figs.figures()['honesty_cases']}"
+    with pytest.raises(PluginError, match="unknown placeholder"):
+        hooks.on_page_markdown("{{ fig.honesty_casez }}", Page, None, None)

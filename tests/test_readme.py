@@ -24,3 +24,18 @@ def test_readme_opens_with_the_two_commands():
     head = README.read_text(encoding="utf-8").split("\n")[:6]
     text = "\n".join(head)
     assert "pip install ." in text and "scripts/test-all" in text
+
+
+def test_readme_is_a_front_page():
+    """At most 150 lines; the measurements live in docs/ (issue 21)."""
+    lines = README.read_text(encoding="utf-8").splitlines()
+    assert len(lines) <= 150
+    text = "\n".join(lines)
+    for page in (
+        "docs/getting-started.md",
+        "docs/theory.md",
+        "docs/accuracy.md",
+        "docs/performance.md",
+    ):
+        assert f"]({page})" in text
+        assert (README.parent / page).is_file()
