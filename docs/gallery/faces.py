@@ -8,7 +8,7 @@ import matplotlib.pyplot as plt
 
 import wedgecontact as wc
 
-fig, axes = plt.subplots(1, 3, figsize=(11, 3.6), sharey=True)
+fig, axes = plt.subplots(1, 3, figsize=(11, 3.8), sharey=True, constrained_layout=True)
 for ax, face in zip(axes, ["sliding", "clamped", "free"]):
     sol = wc.solve(wc.Scene(face=face, compliance=0.3), h=1 / 16)
     im = ax.pcolormesh(sol.x, sol.y, sol.pressure * 1e3, shading="auto", vmax=7)
