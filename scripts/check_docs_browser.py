@@ -211,7 +211,9 @@ def check(site: pathlib.Path) -> List[str]:
                 bad.append(f"images not loaded: {res['broken']}")
             if res["images"] < expect["images"]:
                 bad.append(f"{res['images']} images, expected at least {expect['images']}")
-            bad += page.errors
+            bad += page.errors[:5]
+            if len(page.errors) > 5:
+                bad.append(f"... and {len(page.errors) - 5} more console errors")
             status = "ok" if not bad else "FAIL"
             print(
                 f"{status:4} {path}: {res['katex']} formulas, {res['images']} images, "
