@@ -76,7 +76,8 @@ def test_no_hand_typed_timings(page):
 
 
 def test_table1_json_is_current():
-    """docs/study/table1.json is what `wedgecontact table1 --json` prints now."""
+    """docs/study/table1.json is what `wedgecontact table1 --json` prints now
+    (if not: `wedgecontact table1 --json > docs/study/table1.json`)."""
     import wedgecontact as wc
 
     committed = json.loads((ROOT / "docs" / "study" / "table1.json").read_text())
@@ -84,8 +85,9 @@ def test_table1_json_is_current():
     assert len(committed) == len(fresh)
     for old, new in zip(committed, fresh):
         assert (old["problem"], old["compliance"]) == (new["problem"], new["compliance"])
-        assert old["force"] == pytest.approx(new["force"], rel=1e-6)
-        assert old["h"] == new["h"]
+        regen = "stale: wedgecontact table1 --json > docs/study/table1.json"
+        assert old["force"] == pytest.approx(new["force"], rel=1e-6), regen
+        assert old["h"] == new["h"], regen
         for a, b in zip(old["q"], new["q"]):
             assert (a or 0.0) == pytest.approx(b or 0.0, rel=1e-6, abs=1e-9)
 
