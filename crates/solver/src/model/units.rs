@@ -29,11 +29,10 @@ use serde::{Deserialize, Serialize};
 use std::f64::consts::{FRAC_PI_2, PI};
 use wedgecontact_kernel::wedge::Face;
 
-use crate::error::{check, Result, SolverError};
-use crate::punch::Profile;
-use crate::scene::{Load, Scene};
-use crate::solution::Solution;
-use crate::SolveOptions;
+use crate::base::error::{check, Result, SolverError};
+use crate::geometry::punch::Profile;
+use crate::model::scene::{Load, Scene};
+use crate::report::solution::Solution;
 
 fn default_face() -> Face {
     Face::Sliding
@@ -73,7 +72,7 @@ pub struct PhysicalScene {
     #[serde(
         rename = "R1",
         default,
-        with = "crate::serde_inf::opt",
+        with = "crate::model::serde_inf::opt",
         skip_serializing_if = "Option::is_none"
     )]
     pub r1: Option<f64>,
@@ -82,7 +81,7 @@ pub struct PhysicalScene {
     #[serde(
         rename = "R2",
         default,
-        with = "crate::serde_inf::opt",
+        with = "crate::model::serde_inf::opt",
         skip_serializing_if = "Option::is_none"
     )]
     pub r2: Option<f64>,
@@ -90,7 +89,7 @@ pub struct PhysicalScene {
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub punch: Option<Profile>,
     /// Distance of the punch axis from the edge, m; `inf` = half-space.
-    #[serde(with = "crate::serde_inf")]
+    #[serde(with = "crate::model::serde_inf")]
     pub a: f64,
     /// Coating compliance `A`, m / Pa^beta (default 0: bare wedge).
     #[serde(rename = "A", default)]
@@ -233,7 +232,7 @@ impl PhysicalScene {
     /// The wedge (`face`, `alpha`, `nu`) by the kernel's `check_wedge`, `beta` by [`Scene::validate`].
     pub fn validate(&self) -> Result<()> {
         check("G", self.shear_modulus, "finite and > 0 (Pa)", |v| v > 0.0)?;
-        crate::scene::wedge_ok(self.face, self.alpha, self.nu)?;
+        crate::model::scene::wedge_ok(self.face, self.alpha, self.nu)?;
         check("b", self.b, "finite and > 0 (m)", |v| v > 0.0)?;
         check("c", self.c, "finite and > 0 (m)", |v| v > 0.0)?;
         match (self.r1, self.r2, &self.punch) {
@@ -427,18 +426,12 @@ impl PhysicalScene {
             dimensionless: sol.clone(),
         }
     }
-
-    /// Convert, solve and convert back.
-    pub fn solve(&self, opts: &SolveOptions) -> Result<PhysicalSolution> {
-        let scene = self.to_scene()?;
-        let sol = crate::solve(&scene, opts)?;
-        Ok(self.solution_to_si(&sol))
-    }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::solving::SolveOptions;
     use approx::{assert_abs_diff_eq, assert_relative_eq};
 
     fn sample() -> PhysicalScene {
