@@ -112,3 +112,15 @@ def test_the_docs_build_fails_on_an_unknown_placeholder():
     assert filled == f"cases: {figs.figures()['honesty_cases']}"
     with pytest.raises(PluginError, match="unknown placeholder"):
         hooks.on_page_markdown("{{ fig.honesty_casez }}", Page, None, None)
+
+
+@pytest.mark.parametrize("page", PAGES + [ROOT / "README.md"], ids=lambda p: p.name)
+def test_source_paths_named_by_the_pages_exist(page):
+    """Layout moves do not leave the docs pointing at files that are gone."""
+    text = page.read_text(encoding="utf-8")
+    paths = set(
+        re.findall(
+            r"(?:crates|python|scripts|tests|docs)/[A-Za-z0-9_./-]+\.(?:rs|pyi|py|md|json)\b", text
+        )
+    )
+    assert sorted(p for p in paths if not (ROOT / p).exists()) == []
