@@ -9,7 +9,7 @@ from typing import Any, ClassVar, Dict, List, Optional, Tuple
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from . import _core
+from . import _core, _repr
 from ._arrays import FloatOrArray, broadcast_call
 from ._errors import ToleranceError
 from ._punch import Punch
@@ -49,6 +49,8 @@ class PhysicalScene(_core.PhysicalScene):
     face, alpha
         As in :class:`Scene`.
 
+    Notes
+    -----
     The class is Rust's (``wedgecontact._core.PhysicalScene``, frozen, built
     through the serde form of ``solver::units::PhysicalScene``, whose defaults
     and ranges apply; ``PhysicalScene.fields`` lists the keys). The
@@ -158,6 +160,8 @@ class PhysicalSolution:
     half_space: bool
     length_scale: float
     pressure_scale: float
+
+    _repr_html_ = _repr.physical_solution_html  # Jupyter: SI figures and a pressure picture
 
     def __init__(self, scene: PhysicalScene, sol: Solution) -> None:
         self._raw = scene.solution_to_si(sol)

@@ -12,7 +12,7 @@ from typing import Any, ClassVar, Dict, List, Optional, Tuple
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from . import _core
+from . import _core, _repr
 from ._arrays import FloatOrArray, broadcast_call
 from ._errors import ToleranceError
 from ._kernel import Wedge
@@ -68,6 +68,8 @@ class Scene(_core.Scene):
         ``a0``, ``b0`` (which are ignored when a punch is given). Flat bases
         must lie strictly inside ``S``; no bounded base may reach the edge.
 
+    Notes
+    -----
     Pass the parameters by keyword. The defaults are the scene of the paper's
     Table 1 with ``A = 0.3`` (Rust's ``Scene::default``); ``Scene.fields``
     lists the keywords, which are also the attributes. Invalid values raise
@@ -191,6 +193,8 @@ class Solution(_core.Solution):
     residual_tol: float
     timings: Dict[str, float]
     no_contact: bool
+
+    _repr_html_ = _repr.solution_html  # Jupyter: key figures and a pressure picture
 
     def __init__(self, raw: Any, scene: Optional[Scene] = None) -> None:
         # The fields are Rust's (``_core.Solution``, a copy of ``raw``).
