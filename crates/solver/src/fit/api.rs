@@ -86,7 +86,7 @@ pub(super) fn invalid(name: &'static str, reason: String) -> FitError {
     FitError::InvalidInput { name, reason }
 }
 
-/// Knobs of [`fit_coating`].
+/// Knobs of [`fit_coating`](super::fit_coating).
 #[derive(Debug, Clone)]
 pub struct FitOptions {
     /// Parameters to fit (default both); the others keep the scene's values.
@@ -124,7 +124,7 @@ impl Default for FitOptions {
     }
 }
 
-/// The result of [`fit_coating`] (dimensionless, spec section 4).
+/// The result of [`fit_coating`](super::fit_coating) (dimensionless, spec section 4).
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct CoatingFit {
     /// Fitted (or fixed) compliance `A`.

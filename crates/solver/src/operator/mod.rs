@@ -23,7 +23,7 @@
 //!   values (the `K_*` table transformed in place, so the table and its
 //!   spectra are never held together), `O(nx^2 ny)` per product, with `C_R`
 //!   added in (free, as the blocks are dense anyway). Either form is what a
-//!   [`KernelCache`] keeps.
+//!   [`KernelCache`](cache::KernelCache) keeps.
 //!
 //! The spectra of `q` are stored frequency-major so each product runs over
 //! contiguous memory.
