@@ -130,6 +130,13 @@ class Wedge:
         Inputs that broadcast as an outer product (such as ``r[:, None, None]``,
         ``x[None, :, None]``, ``dz[None, None, :]``) go through the tabulated
         grid path of :meth:`k_star_grid`.
+
+        Accepted: ``r, x`` in ``[1e-300, 1e300]``, ``|dz| <= 1e300``; tiny and
+        huge scales are evaluated by homogeneity, ``K_*(t r, t x, t dz) =
+        K_*(r, x, dz) / t``. Where the Psi line is used, also ``min(r, x) >=
+        1e-200 max(r, x)`` over the call's points, and a quadrature within
+        4 GiB: its cost grows like ``|dz| / min(r, x)`` (about ``<= 5e5``).
+        Outside, a ``ValueError`` naming the range.
         """
         named = (("r", r), ("x", x), ("dz", dz))
         return outer_call(self._w.k_star_grid, self._w.k_star, named)

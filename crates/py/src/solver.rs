@@ -41,6 +41,7 @@ pub fn solver_err(py: Python<'_>, e: SolverError) -> PyErr {
             to_py(py, attempts).map_or_else(|_| py.None(), Bound::unbind),
         ),
         SolverError::Interrupted => PyKeyboardInterrupt::new_err("solve interrupted"),
+        SolverError::NearEdge { .. } => PyValueError::new_err(e.to_string()),
         SolverError::TooLarge { .. } => PyValueError::new_err(format!(
             "invalid h/tol: {e} (choose a larger h, or a larger tol)"
         )),

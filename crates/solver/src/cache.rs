@@ -212,13 +212,14 @@ impl KernelCache {
 
     /// The `K_*` part of `wedge` on the grid of `radii` and `dz`, from the
     /// cache or by `build`; kept when it fits beside an operator that needs
-    /// `room` further bytes within [`MEMORY_BUDGET`].
+    /// `room` further bytes within [`MEMORY_BUDGET`]. Before a build that
+    /// takes `peak` bytes, entries are evicted so that the two fit the budget.
     pub(crate) fn part(
         &self,
         wedge: &Wedge,
         radii: &[f64],
         dz: &[f64],
-        room: usize,
+        (room, peak): (usize, usize),
         build: impl FnOnce() -> Result<KStarPart>,
     ) -> Result<Arc<KStarPart>> {
         let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<u64>>();
@@ -231,8 +232,12 @@ impl KernelCache {
             Entry::Part(k, p) if *k == key => Some(p.clone()),
             _ => None,
         };
-        if let Some(p) = self.lock().hit(pick) {
-            return Ok(p);
+        {
+            let mut s = self.lock();
+            if let Some(p) = s.hit(pick) {
+                return Ok(p);
+            }
+            s.shrink_to(MEMORY_BUDGET, peak);
         }
         let p = Arc::new(build()?);
         let mut s = self.lock();

@@ -53,6 +53,31 @@ pub enum SolverError {
         /// The budget it exceeds ([`crate::memory::MEMORY_BUDGET`]).
         budget: usize,
     },
+    /// The contact is so close to the wedge's edge that the `K_*` table on
+    /// the grid would exceed the memory budget: its Bessel rows grow like
+    /// `1 / (lam - eps)` (checked before anything is allocated).
+    #[error(
+        "lam - eps = {gap:e} is too close to the edge for h = {h}: the grid's nearest node is \
+         {nearest:e} from the edge, and its K_* table (the Bessel rows of the Psi line, which \
+         grow like 1 / (lam - eps)) needs {:.1} GiB, more than the memory budget of {:.1} GiB; \
+         at this h the rectangle fits from lam - eps = {fits:.3e} (or use a larger h)",
+        *bytes as f64 / (1u64 << 30) as f64,
+        *budget as f64 / (1u64 << 30) as f64
+    )]
+    NearEdge {
+        /// `lam - eps`, the distance of the paper's rectangle `S` from the edge.
+        gap: f64,
+        /// Distance of the grid's nearest node from the edge (`lam + x_lo`).
+        nearest: f64,
+        /// The spacing of the grid.
+        h: f64,
+        /// Bytes the operator would need with its `K_*` table's transient.
+        bytes: usize,
+        /// The budget it exceeds ([`crate::memory::MEMORY_BUDGET`]).
+        budget: usize,
+        /// The smallest `lam - eps` (same rectangle shifted) that fits at this `h`.
+        fits: f64,
+    },
     /// `tol` cannot be reached within the grid limit or the memory budget,
     /// even at the theoretical convergence rate; raised as soon as that is
     /// predicted, before building the grid that would not fit.

@@ -37,7 +37,7 @@ use wedgecontact_kernel::wedge::{ChebyshevTable, KStarGrid, KStarTable, WedgeOpt
 use wedgecontact_kernel::Par;
 
 use crate::cache::KernelCache;
-use crate::error::Result;
+use crate::error::{Result, SolverError};
 use crate::fft::{Fft, Work, C64};
 use crate::grid::Grid;
 use crate::memory;
@@ -463,6 +463,85 @@ impl Operator {
         memory::operator_bytes(grid.nx, grid.ny)
     }
 
+    /// Bytes an operator for `scene` on `grid` needs at most while it is
+    /// built: [`memory::operator_bytes`] with the `K_*` table's transient
+    /// (`Wedge::grid_bytes`: the Bessel rows of the Psi line, which grow like
+    /// `1 / (lam + x_lo)` near the edge) in place of the table alone.
+    pub fn bytes_for(
+        scene: &Scene,
+        grid: &Grid,
+        kernel_tol: f64,
+        cache: &KernelCache,
+    ) -> Result<usize> {
+        Ok(Self::need(scene, grid, kernel_tol, cache, 0.0)?)
+    }
+
+    /// [`Operator::bytes_for`] with the rectangle moved `shift` away from the edge.
+    fn need(
+        scene: &Scene,
+        grid: &Grid,
+        kernel_tol: f64,
+        cache: &KernelCache,
+        shift: f64,
+    ) -> Result<usize> {
+        let (nx, ny) = (grid.nx, grid.ny);
+        let all = memory::operator_bytes(nx, ny);
+        if scene.is_half_space() {
+            return Ok(all);
+        }
+        let wedge = cache.wedge(scene, kernel_tol)?;
+        if wedge.is_zero() {
+            return Ok(all);
+        }
+        let radii: Vec<f64> = grid.x.iter().map(|x| scene.lam + x + shift).collect();
+        let dz: Vec<f64> = (0..ny).map(|m| m as f64 * grid.h).collect();
+        let table = memory::kstar_bytes(nx, ny);
+        Ok((all - table).saturating_add(table.max(wedge.grid_bytes(&radii, &dz))))
+    }
+
+    /// Refuse, before anything is allocated, an operator whose build would
+    /// exceed [`memory::MEMORY_BUDGET`] ([`SolverError::NearEdge`], naming
+    /// `lam - eps` and the smallest one that fits at this `h`).
+    pub fn check_fits(
+        scene: &Scene,
+        grid: &Grid,
+        kernel_tol: f64,
+        cache: &KernelCache,
+    ) -> Result<()> {
+        let budget = memory::MEMORY_BUDGET;
+        let bytes = Self::need(scene, grid, kernel_tol, cache, 0.0)?;
+        if bytes <= budget {
+            return Ok(());
+        }
+        let nearest = scene.lam + grid.rect.x_lo;
+        // The smallest shift of the rectangle away from the edge that fits
+        // (the need falls as the nearest node moves out): doubling, then bisection.
+        let fits =
+            |d: f64| Self::need(scene, grid, kernel_tol, cache, d).is_ok_and(|b| b <= budget);
+        let mut hi = nearest.max(1e-12);
+        while !fits(hi) && hi < 1e6 {
+            hi *= 2.0;
+        }
+        let mut lo = 0.0;
+        for _ in 0..60 {
+            let mid = 0.5 * (lo + hi);
+            if fits(mid) {
+                hi = mid;
+            } else {
+                lo = mid;
+            }
+        }
+        let gap = scene.lam - scene.eps;
+        Err(SolverError::NearEdge {
+            gap,
+            nearest,
+            h: grid.h,
+            bytes,
+            budget,
+            fits: gap + hi,
+        })
+    }
+
     /// Assemble `C` for `scene` on `grid` with `K_*` at the kernel's default
     /// tolerance and a cache of its own; `K_*` is skipped for the half-space
     /// and for wedges where it vanishes.
@@ -512,7 +591,8 @@ impl Operator {
                 let radii: Vec<f64> = grid.x.iter().map(|x| scene.lam + x).collect();
                 let dz: Vec<f64> = (0..ny).map(|m| m as f64 * h).collect();
                 let room = memory::operator_bytes(nx, ny) - memory::kstar_bytes(nx, ny);
-                Some(cache.part(&wedge, &radii, &dz, room, || {
+                let peak = Self::need(scene, grid, kernel_tol, cache, 0.0)?;
+                Some(cache.part(&wedge, &radii, &dz, (room, peak), || {
                     let table = wedge.k_star_grid_factored(&radii, &dz, par)?;
                     let t = Instant::now();
                     let part = KStarPart::new(table, &cr, grid, &fy, par);

@@ -42,6 +42,7 @@ use serde::Serialize;
 use crate::equilibrium::{solve_grid, GridSolution, Warm};
 use crate::error::{Result, SolverError};
 use crate::grid::Grid;
+use crate::operator::Operator;
 use crate::scene::{Load, Scene};
 use crate::solution::{ForceValue, Solution, Timings};
 use crate::SolveOptions;
@@ -404,6 +405,14 @@ pub fn run_from(
     levels: &mut Vec<GridSolution>,
 ) -> Result<Solution> {
     levels.clear();
+    // Every grid the refinement considers is checked against the memory
+    // budget with its K_* table's transient, before anything is built.
+    let checked = |h: f64| -> Result<Grid> {
+        let grid = grid_for(h)?;
+        Operator::check_fits(scene, &grid, opts.kernel_tol(), &opts.cache)?;
+        Ok(grid)
+    };
+    let grid_for: &dyn Fn(f64) -> Result<Grid> = &checked;
     let kind = Kind::of(scene);
     let mut hist = History {
         start: Instant::now(),

@@ -9,7 +9,10 @@ use super::conical::ConicalPart;
 use super::face::{Face, Mode};
 use super::fredholm::PsiPart;
 use super::proxy;
-use super::sgrid::{bessel_rows, order_budgets, table_plan, RowShared, Rows, SGrid, S_BLOCK};
+use super::reach::{self, pow2, scale_exponent, KSTAR_BYTES_MAX, RADIUS_MAX, RADIUS_MIN};
+use super::sgrid::{
+    bessel_rows, order_budgets, table_plan, RowShared, Rows, SGrid, SPlan, S_BLOCK,
+};
 use crate::error::{check, KernelError, Result};
 use crate::par::dot;
 use crate::par::{fill, Par};
@@ -178,19 +181,38 @@ impl Wedge {
     }
 
     /// `K_*(r, x, dz)` at one point: `r, x > 0` distances from the edge, `dz = z - y`.
+    ///
+    /// Accepted: `r, x` in `[RADIUS_MIN, RADIUS_MAX]`, `|dz| <= RADIUS_MAX` and,
+    /// where the Psi line is used, `min(r, x) / max(r, x) >=`
+    /// [`RADIUS_RATIO_MIN`](super::RADIUS_RATIO_MIN) and an `s`-rule within
+    /// [`KSTAR_BYTES_MAX`] (about `|dz| / min(r, x) <= 5e5`); outside, an
+    /// `InvalidInput` naming the range. Tiny and huge scales are evaluated by
+    /// homogeneity, `K_*(r, x, dz) = t K_*(t r, t x, t dz)`.
+    ///
+    /// ```
+    /// use wedgecontact_kernel::wedge::{Face, Wedge};
+    /// let w = Wedge::new(std::f64::consts::FRAC_PI_2, 0.3, Face::Clamped).unwrap();
+    /// let k = w.k_star(1e-200, 1e-200, 0.0).unwrap();
+    /// let one = w.k_star(1.0, 1.0, 0.0).unwrap();
+    /// assert!((k * 1e-200 - one).abs() < 1e-10 * one.abs());
+    /// let e = w.k_star(1e-9, 1e-9, 1.0).unwrap_err().to_string();
+    /// assert!(e.contains("dz") && e.contains("min(r, x)"));
+    /// ```
     pub fn k_star(&self, r: f64, x: f64, dz: f64) -> Result<f64> {
-        check("r", r, "finite and > 0", |v| v > 0.0)?;
-        check("x", x, "finite and > 0", |v| v > 0.0)?;
-        check("dz", dz, "finite", |_| true)?;
-        Ok(self.k_star_unchecked(r, x, dz))
+        Ok(self.k_star_batch(&[r], &[x], &[dz], Par::Seq)?[0])
     }
 
-    /// `K_*` without validation (inputs finite, `r, x > 0`).
+    /// `K_*` without validation (inputs finite, `r, x > 0`, within the range
+    /// [`Wedge::k_star`] accepts) and without its cost check.
     pub fn k_star_unchecked(&self, r: f64, x: f64, dz: f64) -> f64 {
         match &self.route {
             Route::Mirror => mirror(r, x, dz),
             Route::Zero => 0.0,
-            Route::General { .. } => self.general_points(&[r], &[x], &[dz], Par::Seq)[0],
+            Route::General { .. } => {
+                let k = scale_exponent(r.max(x));
+                let (rs, xs, ds) = (pow2(r, k), pow2(x, k), pow2(dz, k));
+                pow2(self.general_points(&[rs], &[xs], &[ds], Par::Seq)[0], k)
+            }
         }
     }
 
@@ -214,7 +236,7 @@ impl Wedge {
             } if !radii.is_empty() => {
                 let sum_min = 2.0 * radii.iter().cloned().fold(f64::INFINITY, f64::min);
                 let dz_max = dz.iter().fold(0.0f64, |a, d| a.max(d.abs()));
-                SGrid::new(
+                SPlan::new(
                     sum_min,
                     dz_max,
                     *rate,
@@ -222,7 +244,7 @@ impl Wedge {
                     p.u_max,
                     self.log_s_map,
                 )
-                .len()
+                .nodes as usize
             }
             _ => 0,
         }
@@ -235,6 +257,13 @@ impl Wedge {
             Route::General { psi: Some(p), .. } => Some((&p.u, &p.q)),
             _ => None,
         }
+    }
+
+    /// The `s`-rule of the Psi line for pairs with `r + x >= sum_min`, `|dz| <= dz_max`.
+    fn s_grid(&self, psi: &PsiPart, rate: f64, sum_min: f64, dz_max: f64) -> SGrid {
+        let tol = self.options.tol;
+        let plan = SPlan::new(sum_min, dz_max, rate, tol, psi.u_max, self.log_s_map);
+        SGrid::from_plan(&plan, sum_min, dz_max)
     }
 
     /// General route at arbitrary points: Bessel tables once per distinct radius.
@@ -254,14 +283,7 @@ impl Wedge {
         let pos = |v: f64| radii.binary_search_by(|p| p.total_cmp(&v)).unwrap();
         let sum_min = 2.0 * radii[0];
         let dz_max = dz.iter().fold(0.0f64, |m, d| m.max(d.abs()));
-        let sg = SGrid::new(
-            sum_min,
-            dz_max,
-            *rate,
-            self.options.tol,
-            psi.u_max,
-            self.log_s_map,
-        );
+        let sg = self.s_grid(psi, *rate, sum_min, dz_max);
         let rows = self.tables(psi, &sg, &radii, par);
         let t2 = |i: usize| -> f64 {
             // The pair in index order: G is symmetric, the grid computes each once.
@@ -275,10 +297,10 @@ impl Wedge {
         out
     }
 
-    /// `1/R + K_*`, the full kernel `K` of (2.1) (infinite where `R = 0`).
+    /// `1/R + K_*`, the full kernel `K` of (2.1) (infinite where `R = 0`);
+    /// accepted as for [`Wedge::k_star`].
     pub fn green(&self, r: f64, x: f64, dz: f64) -> Result<f64> {
-        let ks = self.k_star(r, x, dz)?;
-        Ok(1.0 / ((r - x).powi(2) + dz * dz).sqrt() + ks)
+        Ok(self.green_batch(&[r], &[x], &[dz], Par::Seq)?[0])
     }
 
     /// `1/R + K_*` at many points (see [`Wedge::k_star_batch`]); infinite where `R = 0`.
@@ -292,7 +314,7 @@ impl Wedge {
     pub fn green_batch(&self, r: &[f64], x: &[f64], dz: &[f64], par: Par) -> Result<Vec<f64>> {
         let mut out = self.k_star_batch(r, x, dz, par)?;
         for (i, o) in out.iter_mut().enumerate() {
-            *o += 1.0 / ((r[i] - x[i]).powi(2) + dz[i] * dz[i]).sqrt();
+            *o += 1.0 / (r[i] - x[i]).hypot(dz[i]);
         }
         Ok(out)
     }
@@ -307,16 +329,148 @@ impl Wedge {
             });
         }
         for i in 0..r.len() {
-            check("r", r[i], "finite and > 0", |v| v > 0.0)?;
-            check("x", x[i], "finite and > 0", |v| v > 0.0)?;
-            check("dz", dz[i], "finite", |_| true)?;
+            check("r", r[i], RADII, in_range)?;
+            check("x", x[i], RADII, in_range)?;
+            check("dz", dz[i], DZ, |v| v.abs() <= RADIUS_MAX)?;
         }
-        if matches!(self.route, Route::General { .. }) {
+        if r.is_empty() {
+            return Ok(Vec::new());
+        }
+        let Route::General { .. } = self.route else {
+            let mut out = vec![0.0; r.len()];
+            fill(par, &mut out, |i| self.k_star_unchecked(r[i], x[i], dz[i]));
+            return Ok(out);
+        };
+        let (lo, hi) = r
+            .iter()
+            .chain(x)
+            .fold((f64::INFINITY, 0.0f64), |(a, b), &v| (a.min(v), b.max(v)));
+        let dz_max = dz.iter().fold(0.0f64, |m, d| m.max(d.abs()));
+        let mut radii: Vec<f64> = r.iter().chain(x).cloned().collect();
+        radii.sort_by(f64::total_cmp);
+        radii.dedup();
+        let bytes = self.psi_need(radii.len(), r.len(), 2.0 * lo, dz_max, false);
+        self.check_reach(lo, hi, dz_max, bytes)?;
+        let k = scale_exponent(hi);
+        if k == 0 {
             return Ok(self.general_points(r, x, dz, par));
         }
-        let mut out = vec![0.0; r.len()];
-        fill(par, &mut out, |i| self.k_star_unchecked(r[i], x[i], dz[i]));
-        Ok(out)
+        let scaled = |v: &[f64]| v.iter().map(|&a| pow2(a, k)).collect::<Vec<f64>>();
+        let out = self.general_points(&scaled(r), &scaled(x), &scaled(dz), par);
+        Ok(out.into_iter().map(|v| pow2(v, k)).collect())
+    }
+
+    /// Peak bytes of [`Wedge::k_star_grid_factored`] on `radii` and `dz`
+    /// (the radial proxy's attempts or the dense table with their Bessel
+    /// rows, whichever is larger): counted before anything is allocated, and
+    /// refused above [`KSTAR_BYTES_MAX`]. A caller with a budget of its own
+    /// checks it with this first.
+    ///
+    /// ```
+    /// use wedgecontact_kernel::wedge::{Face, Wedge, KSTAR_BYTES_MAX};
+    /// let w = Wedge::new(1.4, 0.3, Face::Clamped).unwrap();
+    /// let dz: Vec<f64> = (0..33).map(|k| k as f64 / 16.0).collect();
+    /// let near = |gap: f64| -> Vec<f64> { (0..17).map(|i| gap + i as f64 / 16.0).collect() };
+    /// assert!(w.grid_bytes(&near(0.5), &dz) < 1 << 26);
+    /// assert!(w.grid_bytes(&near(1e-9), &dz) > KSTAR_BYTES_MAX);
+    /// assert!(w.k_star_grid(&near(1e-9), &dz, Default::default()).is_err());
+    /// ```
+    pub fn grid_bytes(&self, radii: &[f64], dz: &[f64]) -> usize {
+        reach::saturate(self.grid_need(radii, dz))
+    }
+
+    fn grid_need(&self, radii: &[f64], dz: &[f64]) -> f64 {
+        let (nr, m) = (radii.len(), dz.len());
+        if nr == 0 || m == 0 {
+            return 0.0;
+        }
+        let (lo, hi) = radii
+            .iter()
+            .fold((f64::INFINITY, 0.0f64), |(a, b), &v| (a.min(v), b.max(v)));
+        let dz_max = dz.iter().fold(0.0f64, |a, d| a.max(d.abs()));
+        let table = 8.0 * (nr * nr * m) as f64;
+        let dense = table + self.psi_need(nr, m, 2.0 * lo, dz_max, true);
+        let proxied = !matches!(self.route, Route::Zero) && nr > proxy::MIN_RADII;
+        let attempts = proxy::degrees(nr)
+            .filter(|_| proxied)
+            .map(|n| {
+                let node = proxy::node_min(n, lo, hi);
+                // values at the nodes, the Lagrange basis, the interpolated table
+                8.0 * (n * n * m + nr * n) as f64
+                    + table
+                    + self.psi_need(n, m, 2.0 * node, dz_max, true)
+            })
+            .fold(0.0, f64::max);
+        dense.max(attempts)
+    }
+
+    /// Bytes the Psi line takes on `nr` radii and `m` points or offsets for
+    /// pairs with `r + x >= sum_min`, `|dz| <= dz_max` (0 where it vanishes),
+    /// with the rows this wedge's cache keeps meanwhile.
+    fn psi_need(&self, nr: usize, m: usize, sum_min: f64, dz_max: f64, grid: bool) -> f64 {
+        let Route::General {
+            psi: Some(psi),
+            rate,
+            ..
+        } = &self.route
+        else {
+            return 0.0;
+        };
+        // The rule's node count depends on dz_max / sum_min only: plan it at
+        // the scale the evaluation uses.
+        let k = scale_exponent(0.5 * sum_min);
+        let plan = SPlan::new(
+            pow2(sum_min, k),
+            pow2(dz_max, k),
+            *rate,
+            self.options.tol,
+            psi.u_max,
+            self.log_s_map,
+        );
+        let bytes = reach::psi_bytes(nr as f64, m as f64, psi.u.len() as f64, plan.nodes, grid);
+        let held = self.cache_bytes() as f64;
+        bytes
+            + if held + bytes <= ROWS_CACHE_BYTES as f64 {
+                held
+            } else {
+                0.0
+            }
+    }
+
+    /// The range check of the general route: the ratio of the radii and the
+    /// bytes of the Psi line (`bytes`, from [`Wedge::psi_need`]).
+    fn check_reach(&self, lo: f64, hi: f64, dz_max: f64, bytes: f64) -> Result<()> {
+        if matches!(self.route, Route::General { .. }) && lo < reach::RADIUS_RATIO_MIN * hi {
+            return Err(KernelError::InvalidInput {
+                name: "r",
+                value: lo,
+                range: format!(
+                    "min(r, x) >= {:e} max(r, x) = {:e} (K_* of a pair this unequal \
+                     leaves the range of f64)",
+                    reach::RADIUS_RATIO_MIN,
+                    reach::RADIUS_RATIO_MIN * hi
+                )
+                .into(),
+            });
+        }
+        if bytes > KSTAR_BYTES_MAX as f64 {
+            // The need grows like dz_max / lo: the largest |dz| that fits.
+            let fit = dz_max * KSTAR_BYTES_MAX as f64 / bytes;
+            return Err(KernelError::InvalidInput {
+                name: "dz",
+                value: dz_max,
+                range: format!(
+                    "at most about {fit:.3e} for min(r, x) = {lo:e}: near the edge the Psi \
+                     line's s-rule grows like |dz| / min(r, x) ({:.3e} here) and would \
+                     need {:.1} GiB, above the kernel's limit of {:.1} GiB",
+                    dz_max / lo,
+                    reach::gib(bytes),
+                    reach::gib(KSTAR_BYTES_MAX as f64)
+                )
+                .into(),
+            });
+        }
+        Ok(())
     }
 
     /// `K_*` on a grid: every pair of radii `(radii[i], radii[j])` and every
@@ -348,11 +502,45 @@ impl Wedge {
     /// ```
     pub fn k_star_grid_factored(&self, radii: &[f64], dz: &[f64], par: Par) -> Result<KStarGrid> {
         for &r in radii {
-            check("r", r, "finite and > 0", |v| v > 0.0)?;
+            check("r", r, RADII, in_range)?;
         }
         for &d in dz {
-            check("dz", d, "finite", |_| true)?;
+            check("dz", d, DZ, |v| v.abs() <= RADIUS_MAX)?;
         }
+        if radii.is_empty() {
+            return self.grid_scaled(radii, dz, par);
+        }
+        let (lo, hi) = radii
+            .iter()
+            .fold((f64::INFINITY, 0.0f64), |(a, b), &v| (a.min(v), b.max(v)));
+        let dz_max = dz.iter().fold(0.0f64, |a, d| a.max(d.abs()));
+        self.check_reach(lo, hi, dz_max, self.grid_need(radii, dz))?;
+        let k = scale_exponent(hi);
+        if k == 0 {
+            return self.grid_scaled(radii, dz, par);
+        }
+        let scaled = |v: &[f64]| v.iter().map(|&a| pow2(a, k)).collect::<Vec<f64>>();
+        Ok(match self.grid_scaled(&scaled(radii), &scaled(dz), par)? {
+            KStarGrid::Dense(t) => KStarGrid::Dense(KStarTable {
+                radii: radii.to_vec(),
+                dz: dz.to_vec(),
+                values: t.values.into_iter().map(|v| pow2(v, k)).collect(),
+            }),
+            KStarGrid::Chebyshev(c) => {
+                let mut proxy = c.proxy;
+                proxy.nodes.iter_mut().for_each(|v| *v = pow2(*v, -k));
+                proxy.values.iter_mut().for_each(|v| *v = pow2(*v, k));
+                KStarGrid::Chebyshev(ChebyshevTable {
+                    radii: radii.to_vec(),
+                    dz: dz.to_vec(),
+                    proxy,
+                })
+            }
+        })
+    }
+
+    /// [`Wedge::k_star_grid_factored`] on checked inputs at the scale given.
+    fn grid_scaled(&self, radii: &[f64], dz: &[f64], par: Par) -> Result<KStarGrid> {
         // The mirror image `1/sqrt((r + x)^2 + dz^2)` is as smooth as the
         // general kernel: its proxy too keeps the operator low-rank.
         let smooth = !matches!(self.route, Route::Zero);
@@ -416,14 +604,7 @@ impl Wedge {
         let (n, m) = (radii.len(), dz.len());
         let sum_min = 2.0 * radii.iter().cloned().fold(f64::INFINITY, f64::min);
         let dz_max = dz.iter().fold(0.0f64, |a, d| a.max(d.abs()));
-        let sg = SGrid::new(
-            sum_min,
-            dz_max,
-            rate,
-            self.options.tol,
-            psi.u_max,
-            self.log_s_map,
-        );
+        let sg = self.s_grid(psi, rate, sum_min, dz_max);
         let rows = self.tables(psi, &sg, radii, par);
         let (ns, np) = (sg.len(), n * n);
         // Blocks of S_BLOCK s-nodes: first G(s_k) for every pair, node by node
@@ -500,6 +681,17 @@ impl Wedge {
             clean_upper_avx_state();
             plan.build_one(psi, i)
         };
+        // Rows the cache would have to drop anyway are dropped before the new
+        // ones are made, so that the two never coexist (what `psi_need` counts).
+        {
+            let mut cache = self.rows_cache.lock().unwrap_or_else(|e| e.into_inner());
+            let held: usize = cache.values().map(|r| r.bytes()).sum();
+            let per_row = 8 * 2 * psi.u.len() * sg.len();
+            let new = per_row * cached.iter().filter(|c| c.is_none()).count();
+            if held + new > ROWS_CACHE_BYTES {
+                cache.clear();
+            }
+        }
         let shared = if cached.iter().all(Option::is_some) {
             None
         } else {
@@ -578,9 +770,24 @@ unsafe fn zero_upper() {
     std::arch::x86_64::_mm256_zeroupper();
 }
 
-/// Mirror image `1/sqrt((r + x)^2 + dz^2)` (Problem A at 90 degrees).
+/// Mirror image `1/sqrt((r + x)^2 + dz^2)` (Problem A at 90 degrees); by
+/// `hypot` where a square would leave the range of `f64`.
 fn mirror(r: f64, x: f64, dz: f64) -> f64 {
-    1.0 / ((r + x).powi(2) + dz * dz).sqrt()
+    let big = r.max(x).max(dz.abs());
+    if (1e-150..=1e150).contains(&big) {
+        1.0 / ((r + x).powi(2) + dz * dz).sqrt()
+    } else {
+        1.0 / (0.5 * r + 0.5 * x).hypot(0.5 * dz) * 0.5
+    }
+}
+
+/// What [`Wedge::k_star`] accepts for a radius.
+const RADII: &str = "in [1e-300, 1e300] (distances from the edge)";
+/// What [`Wedge::k_star`] accepts for `dz`.
+const DZ: &str = "finite with |dz| <= 1e300";
+
+fn in_range(v: f64) -> bool {
+    (RADIUS_MIN..=RADIUS_MAX).contains(&v)
 }
 
 /// `zeta - 1 = ((r - x)^2 + dz^2) / (2 r x)`, exact near `zeta = 1`.

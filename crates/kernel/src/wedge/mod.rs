@@ -10,6 +10,7 @@ mod kseries;
 mod ktable;
 mod outer;
 mod proxy;
+mod reach;
 mod sgrid;
 
 pub use face::Face;
@@ -17,3 +18,4 @@ pub use kernel::{
     check_wedge, ChebyshevTable, KStarGrid, KStarTable, Wedge, WedgeOptions, ALPHA_MIN,
     FREE_ALPHA_MIN,
 };
+pub use reach::{KSTAR_BYTES_MAX, RADIUS_MAX, RADIUS_MIN, RADIUS_RATIO_MIN};

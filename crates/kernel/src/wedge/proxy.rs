@@ -76,6 +76,16 @@ fn tail(d: &[f64], n: usize, m: usize) -> f64 {
     worst
 }
 
+/// Degrees [`radial_chebyshev`] tries on `nr` radii, in order.
+pub(crate) fn degrees(nr: usize) -> impl Iterator<Item = usize> {
+    [32, 64].into_iter().filter(move |&n| n < nr)
+}
+
+/// The smallest of the `n` Chebyshev radii on `[lo, hi]` (what sets their `s`-grid).
+pub(crate) fn node_min(n: usize, lo: f64, hi: f64) -> f64 {
+    nodes(n, lo, hi).0.into_iter().fold(f64::INFINITY, f64::min)
+}
+
 /// The proxy on the Chebyshev radii, `None` when no degree up to 64 reaches
 /// `tol` relative to `1/(r + x)`: `direct(cheb_radii)` returns the values on
 /// the Chebyshev radii in the layout `(p n + q) m + l`.
@@ -89,8 +99,7 @@ pub(crate) fn radial_chebyshev(
     let nr = radii.len();
     // Degree 16 leaves ~2e-10 for the Table-1 wedges (radii in [0.5, 1.5]),
     // 32 leaves ~1e-13: start at 32.
-    let mut n = 32;
-    while n <= 64 && n < nr {
+    for n in degrees(nr) {
         let (x, w) = nodes(n, lo, hi);
         let d = direct(&x);
         let m = d.len() / (n * n);
@@ -102,7 +111,6 @@ pub(crate) fn radial_chebyshev(
                 values: d,
             });
         }
-        n *= 2;
     }
     None
 }

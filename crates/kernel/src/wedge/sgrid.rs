@@ -82,8 +82,21 @@ pub(crate) struct SGrid {
     key: (u64, u64),
 }
 
-impl SGrid {
-    /// Nodes for all pairs with `r + x >= sum_min` and `|dz| <= dz_max`,
+/// The trapezoid rule [`SGrid::new`] would build, before anything is
+/// allocated: its node count (in `f64`, so that an absurd range cannot wrap a
+/// `usize`) and how to make the nodes.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct SPlan {
+    /// Number of nodes.
+    pub(crate) nodes: f64,
+    /// `Some((s1, tau_a, tau_b))` for the softplus map, `None` for `s = e^t`
+    /// over `[t_min, t_max]`.
+    map: Option<(f64, f64, f64)>,
+    t_range: (f64, f64),
+}
+
+impl SPlan {
+    /// The rule for all pairs with `r + x >= sum_min` and `|dz| <= dz_max`,
     /// for a Psi line with orders up to `u_max` (`log_only`: the `s = e^t` map only).
     pub(crate) fn new(
         sum_min: f64,
@@ -99,7 +112,7 @@ impl SGrid {
         let d_small = 0.4 * rate.min(PI);
         let d = (0.8 * (sum_min / dz_max.max(1e-300)).atan()).min(d_small);
         let h = 2.0 * PI * d / (lt + 3.0);
-        let n_log = ((t_max - t_min) / h).ceil() as usize + 1;
+        let n_log = ((t_max - t_min) / h).ceil() + 1.0;
         // The log map only where dz_max = 0 (then it is the softplus map's
         // limit) or when asked for (`log_only`, the previous route).
         // The softplus map for each gamma: (nodes, s1, tau range).
@@ -114,11 +127,46 @@ impl SGrid {
                 let s1 = gamma * (lt + 3.0) / (dz_soft * d_small);
                 let h = 2.0 * PI * d_small / ((1.0 + gamma) * (lt + 3.0));
                 let (a, b) = (inv_softplus(s_min / s1), inv_softplus(s_max / s1));
-                (((b - a) / h).ceil() as usize + 1, s1, a, b)
+                (((b - a) / h).ceil() + 1.0, s1, a, b)
             })
-            .min_by_key(|p| p.0);
-        let (s, w): (Vec<f64>, Vec<f64>) = match best {
-            Some((n, s1, a, b)) => {
+            .min_by(|p, q| p.0.total_cmp(&q.0));
+        match best {
+            Some((n, s1, a, b)) => SPlan {
+                nodes: n,
+                map: Some((s1, a, b)),
+                t_range: (t_min, t_max),
+            },
+            None => SPlan {
+                nodes: n_log,
+                map: None,
+                t_range: (t_min, t_max),
+            },
+        }
+    }
+}
+
+impl SGrid {
+    /// Nodes for all pairs with `r + x >= sum_min` and `|dz| <= dz_max`,
+    /// for a Psi line with orders up to `u_max` (`log_only`: the `s = e^t` map only).
+    /// Callers bound [`SPlan::nodes`] first (see `Wedge::psi_cost`).
+    #[cfg(test)]
+    pub(crate) fn new(
+        sum_min: f64,
+        dz_max: f64,
+        rate: f64,
+        tol: f64,
+        u_max: f64,
+        log_only: bool,
+    ) -> Self {
+        let plan = SPlan::new(sum_min, dz_max, rate, tol, u_max, log_only);
+        Self::from_plan(&plan, sum_min, dz_max)
+    }
+
+    /// The nodes of `plan` (made for `sum_min`, `dz_max`).
+    pub(crate) fn from_plan(plan: &SPlan, sum_min: f64, dz_max: f64) -> Self {
+        let n = plan.nodes as usize;
+        let (s, w): (Vec<f64>, Vec<f64>) = match plan.map {
+            Some((s1, a, b)) => {
                 let h = (b - a) / (n - 1) as f64;
                 (0..n)
                     .map(|k| {
@@ -127,9 +175,10 @@ impl SGrid {
                     })
                     .unzip()
             }
-            _ => {
-                let h = (t_max - t_min) / (n_log - 1) as f64;
-                (0..n_log)
+            None => {
+                let (t_min, t_max) = plan.t_range;
+                let h = (t_max - t_min) / (n - 1) as f64;
+                (0..n)
                     .map(|k| {
                         let s = (t_min + k as f64 * h).exp();
                         (s, h * s)
