@@ -1,10 +1,13 @@
 #!/usr/bin/env python3
 """Cost of scenes near the wedge's edge (issue 19 item 1): wall time and peak
-RSS of ``wc.solve(wc.Scene(face=F, compliance=0, lam=0.5 + gap), h=H)``, each
+RSS of ``wc.solve(wc.Scene(face=F, compliance=0, lam=0.5 + gap), h=H, domain=D)``, each
 in a fresh subprocess (peak RSS from ``/usr/bin/time -v``),
 for the three faces and ``lam - eps`` = 1e-3, 1e-5, 1e-7, 1e-9.
 
-    python3 scripts/bench_edge.py [--h 0.0625] [--gaps 1e-3,1e-5,1e-7,1e-9]
+    python3 scripts/bench_edge.py [--h 0.0625] [--gaps 1e-3,1e-5,1e-7,1e-9] [--domain fixed]
+
+``domain="fixed"`` (the paper's S, reaching to ``lam - eps`` from the edge) is
+the case that grows; the automatic rectangle snaps to the contact.
 
 Prints a markdown table: the outcome (the force, or the typed error), the
 seconds and the peak RSS; a refusal shows the need it reported
@@ -22,9 +25,9 @@ import time
 
 CHILD = """
 import json, sys, wedgecontact as wc
-face, gap, h = sys.argv[1], float(sys.argv[2]), float(sys.argv[3])
+face, gap, h, domain = sys.argv[1], float(sys.argv[2]), float(sys.argv[3]), sys.argv[4]
 try:
-    s = wc.solve(wc.Scene(face=face, compliance=0, lam=0.5 + gap), h=h)
+    s = wc.solve(wc.Scene(face=face, compliance=0, lam=0.5 + gap), h=h, domain=domain)
     out = {"outcome": f"P = {s.force:.6e}"}
 except (MemoryError, ValueError) as e:
     out = {"outcome": type(e).__name__, "message": str(e)}
@@ -36,14 +39,15 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--h", type=float, default=1 / 16)
     ap.add_argument("--gaps", default="1e-9,1e-7,1e-5,1e-3")
+    ap.add_argument("--domain", default="fixed")
     args = ap.parse_args()
     gaps = [float(g) for g in args.gaps.split(",")]
-    print(f"load: {os.getloadavg()[0]:.1f}, h = {args.h}")
+    print(f"load: {os.getloadavg()[0]:.1f}, h = {args.h}, domain = {args.domain}")
     print("| face | lam - eps | outcome | s | peak RSS MiB |")
     print("|---|---|---|---|---|")
     for face in ("sliding", "clamped", "free"):
         for gap in gaps:
-            row = timed(face, gap, args.h)
+            row = timed(face, gap, args.h, args.domain)
             msg = str(row.get("message", ""))
             need = msg.split("needs ")[1].split(",")[0] if "needs " in msg else ""
             outcome = f"{row['outcome']} ({need})" if need else row["outcome"]
@@ -53,11 +57,11 @@ def main() -> None:
             sys.stdout.flush()
 
 
-def timed(face: str, gap: float, h: float) -> dict[str, object]:
+def timed(face: str, gap: float, h: float, domain: str) -> dict[str, object]:
     """One solve in a fresh process under ``/usr/bin/time -v`` (its peak RSS)."""
     t0 = time.perf_counter()
     p = subprocess.run(
-        ["/usr/bin/time", "-v", sys.executable, "-c", CHILD, face, repr(gap), repr(h)],
+        ["/usr/bin/time", "-v", sys.executable, "-c", CHILD, face, repr(gap), repr(h), domain],
         capture_output=True,
         text=True,
         timeout=900,

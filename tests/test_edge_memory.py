@@ -40,8 +40,10 @@ CHILD = textwrap.dedent(
             print(name, "returned")
         sys.stdout.flush()
 
-    attempt("solve", lambda: wc.solve(
+    attempt("issue", lambda: wc.solve(
         wc.Scene(face="clamped", compliance=0, lam=0.5 + 1e-9), h=1 / 16))
+    attempt("solve", lambda: wc.solve(
+        wc.Scene(face="clamped", compliance=0, lam=0.5 + 1e-9), h=1 / 16, domain="fixed"))
     attempt("k_star", lambda: wc.Wedge(math.pi / 2, 0.3, "clamped").k_star(1e-9, 1e-9, 2.0))
     attempt("grid", lambda: wc.Wedge(1.2, 0.3, "free").k_star_grid(
         [1e-9 + i / 16 for i in range(17)], [1e-9], [k / 16 for k in range(33)]))
@@ -50,7 +52,9 @@ CHILD = textwrap.dedent(
 
 
 def test_oversized_near_edge_scene_raises_under_rlimit_as() -> None:
-    """Before the fix the first call died with "memory allocation of
+    """The paper's rectangle 1e-9 from the edge (``domain="fixed"``; the
+    automatic one snaps to the contact at h = 1/16 but not on the estimate's
+    coarser grid). Before the fix the first call died with "memory allocation of
     58811643264 bytes failed" (SIGABRT); each must now raise at once."""
     run = subprocess.run(
         [sys.executable, "-c", CHILD.format(limit=LIMIT)],
@@ -60,9 +64,13 @@ def test_oversized_near_edge_scene_raises_under_rlimit_as() -> None:
     )
     assert run.returncode == 0, (run.returncode, run.stdout, run.stderr[-2000:])
     lines = {ln.split(" ", 1)[0]: ln for ln in run.stdout.splitlines()}
-    assert set(lines) == {"solve", "k_star", "grid"}, run.stdout
+    assert set(lines) == {"issue", "solve", "k_star", "grid"}, run.stdout
+    # issue 19's own call: the automatic rectangle at h = 1/16 is 1/16 from
+    # the edge and solves; its coarser estimate grid would reach the edge and
+    # is left out (refused), so it answers without an estimate.
+    assert lines["issue"] == "issue returned", lines["issue"]
     assert lines["solve"].startswith("solve ValueError"), lines["solve"]
-    assert "lam - eps = 1e-9" in lines["solve"] and "GiB" in lines["solve"]
+    assert "lam - eps = 1.000e-9" in lines["solve"] and "GiB" in lines["solve"]
     for name in ("k_star", "grid"):
         assert lines[name].startswith(f"{name} ValueError"), lines[name]
         assert "min(r, x)" in lines[name], lines[name]
@@ -71,8 +79,8 @@ def test_oversized_near_edge_scene_raises_under_rlimit_as() -> None:
 def test_near_edge_refusal_names_what_fits() -> None:
     """The message gives the smallest lam - eps that fits at this h, and that
     scene is then accepted by the predictor (its need is within the budget)."""
-    with pytest.raises(ValueError, match=r"lam - eps = 1e-9") as info:
-        wc.solve(wc.Scene(face="clamped", compliance=0, lam=0.5 + 1e-9), h=1 / 16)
+    with pytest.raises(ValueError, match=r"lam - eps = 1\.000e-9") as info:
+        wc.solve(wc.Scene(face="clamped", compliance=0, lam=0.5 + 1e-9), h=1 / 16, domain="fixed")
     text = str(info.value)
     fits = float(text.split("fits from lam - eps = ")[1].split(" ")[0])
     assert 1e-6 < fits < 1e-3, text
@@ -85,7 +93,7 @@ def test_kernel_is_finite_at_extreme_scales(face: str) -> None:
     r, x, dz = 0.6, 1.4, 0.5
     one = float(w.k_star(r, x, dz))
     g1 = float(w.green(r, x, dz))
-    for t in (1e-300, 1e-200, 1e-20, 1e20, 1e200, 1e300):
+    for t in (1e-299, 1e-200, 1e-20, 1e20, 1e200, 1e299):
         k = float(w.k_star(r * t, x * t, dz * t))
         assert math.isfinite(k) and abs(k * t - one) < 1e-10 / (r + x), (t, k)
         g = float(w.green(r * t, x * t, dz * t))

@@ -57,8 +57,8 @@ pub enum SolverError {
     /// the grid would exceed the memory budget: its Bessel rows grow like
     /// `1 / (lam - eps)` (checked before anything is allocated).
     #[error(
-        "lam - eps = {gap:e} is too close to the edge for h = {h}: the grid's nearest node is \
-         {nearest:e} from the edge, and its K_* table (the Bessel rows of the Psi line, which \
+        "lam - eps = {gap:.3e} is too close to the edge for h = {h}: the grid's nearest node is \
+         {nearest:.3e} from the edge, and its K_* table (the Bessel rows of the Psi line, which \
          grow like 1 / (lam - eps)) needs {:.1} GiB, more than the memory budget of {:.1} GiB; \
          at this h the rectangle fits from lam - eps = {fits:.3e} (or use a larger h)",
         *bytes as f64 / (1u64 << 30) as f64,

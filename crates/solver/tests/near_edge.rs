@@ -6,7 +6,7 @@ use wedgecontact_solver::cache::KernelCache;
 use wedgecontact_solver::grid::Grid;
 use wedgecontact_solver::memory::MEMORY_BUDGET;
 use wedgecontact_solver::operator::Operator;
-use wedgecontact_solver::{solve, Face, Scene, SolveOptions, SolverError};
+use wedgecontact_solver::{solve, Domain, Face, Scene, SolveOptions, SolverError};
 
 fn near(face: Face, gap: f64) -> Scene {
     let mut s = Scene::table1(face, 0.0);
@@ -17,8 +17,11 @@ fn near(face: Face, gap: f64) -> Scene {
 #[test]
 fn near_edge_scene_is_refused_naming_lam_minus_eps() {
     for face in [Face::Sliding, Face::Clamped, Face::Free] {
+        // The paper's rectangle S reaches to 1e-9 from the edge (the automatic
+        // one would snap to the contact, 1/16 from it).
         let opts = SolveOptions {
             h: Some(1.0 / 16.0),
+            domain: Domain::Fixed,
             ..Default::default()
         };
         let e = solve(&near(face, 1e-9), &opts).unwrap_err();
@@ -35,7 +38,7 @@ fn near_edge_scene_is_refused_naming_lam_minus_eps() {
         };
         assert!((gap - 1e-9).abs() < 1e-15, "{gap:e}");
         assert!(bytes > budget && budget == MEMORY_BUDGET, "{text}");
-        assert!(text.contains("lam - eps = 1e-9"), "{text}");
+        assert!(text.contains("lam - eps = 1.000e-9"), "{text}");
         // What the message calls the smallest gap that fits does fit, and
         // a gap a little below it does not.
         assert!(fits > 1e-7 && fits < 1e-2, "{face:?}: {fits:e}");
