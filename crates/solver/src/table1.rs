@@ -8,9 +8,9 @@
 
 use wedgecontact_kernel::{wedge::Face, Par};
 
-use crate::error::Result;
-use crate::scene::Scene;
-use crate::solution::Solution;
+use crate::base::error::Result;
+use crate::model::scene::Scene;
+use crate::report::solution::Solution;
 use crate::{solve, SolveOptions};
 
 /// The abscissae of the table, `x = -0.375 ... 0.375` at `y = 0`.

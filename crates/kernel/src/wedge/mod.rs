@@ -12,10 +12,9 @@ mod outer;
 mod proxy;
 mod reach;
 mod sgrid;
+mod table;
 
-pub use face::Face;
-pub use kernel::{
-    check_wedge, ChebyshevTable, KStarGrid, KStarTable, Wedge, WedgeOptions, ALPHA_MIN,
-    FREE_ALPHA_MIN,
-};
+pub use face::{check_wedge, Face, ALPHA_MIN, FREE_ALPHA_MIN};
+pub use kernel::{Wedge, WedgeOptions};
 pub use reach::{KSTAR_BYTES_MAX, RADIUS_MAX, RADIUS_MIN, RADIUS_RATIO_MIN};
+pub use table::{ChebyshevTable, KStarGrid, KStarTable};

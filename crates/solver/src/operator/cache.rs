@@ -14,10 +14,10 @@ use std::sync::{Arc, Mutex, MutexGuard};
 
 use wedgecontact_kernel::wedge::{Face, Wedge, WedgeOptions};
 
-use crate::error::Result;
-use crate::memory::MEMORY_BUDGET;
-use crate::operator::KStarPart;
-use crate::scene::Scene;
+use super::kstar::KStarPart;
+use crate::base::error::Result;
+use crate::base::memory::MEMORY_BUDGET;
+use crate::model::scene::Scene;
 
 /// Default size limit of a [`KernelCache`] (bytes).
 pub const DEFAULT_LIMIT: usize = 1 << 30;

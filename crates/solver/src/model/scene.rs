@@ -5,8 +5,8 @@ use std::f64::consts::FRAC_PI_2;
 use wedgecontact_kernel::wedge::{check_wedge, Face};
 use wedgecontact_kernel::KernelError;
 
-use crate::error::{check, Result, SolverError};
-use crate::punch::Profile;
+use crate::base::error::{check, Result, SolverError};
+use crate::geometry::punch::Profile;
 
 /// How the punch is loaded.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -66,8 +66,8 @@ pub struct Scene {
     /// Poisson ratio.
     pub nu: f64,
     /// `lambda = a / b`: distance of the rectangle's centre from the edge;
-    /// `inf` = half-space (`"inf"` in JSON, see [`crate::serde_inf`]).
-    #[serde(with = "crate::serde_inf")]
+    /// `inf` = half-space (`"inf"` in JSON, see [`crate::model::serde_inf`]).
+    #[serde(with = "crate::model::serde_inf")]
     pub lam: f64,
     /// Half-width `eps = c / b` of the rectangle `S` across the edge.
     pub eps: f64,

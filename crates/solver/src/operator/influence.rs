@@ -1,340 +1,18 @@
-//! The discrete influence operator `C`: `(C q)_p = sum_q C_pq q_q`, the
-//! displacement at node `p` due to unit pressure on the cell of node `q`.
-//!
-//! `C = C_R + C_*`: `C_R` is the exact integral of `1/R` over each cell, `C_*`
-//! the midpoint rule `h^2 K_*(lam + x_i, lam + x_k, y_j - y_l)`. Both depend on
-//! `y_j - y_l` only, so `C` is block-Toeplitz in y with `nx x nx` blocks
-//! `T_m`, `m = |j - l|`; no dense matrix is formed. A symmetric Toeplitz
-//! sequence of order `n` is the leading block of the circulant of its even
-//! extension, of period `2 n - 2` (a power of two on every `h = 2^-k` grid
-//! of the paper's rectangle), whose eigenvalues are real.
-//!
-//! - `C_R` depends on `|x_i - x_k|` too: it is two-level Toeplitz, so one 2-D
-//!   circulant of size `(2 nx - 2) x (2 ny - 2)` holds it: `O(N)` memory
-//!   (its real spectrum, `nx ny` values) and `O(N log N)` per product
-//!   (real FFTs along y, then along x for the real and imaginary parts).
-//! - `C_*` is not Toeplitz in x. Where the kernel's radial Chebyshev proxy
-//!   holds `K_*` (many radii, away from the edge) the table is `L D_m L^T`
-//!   (`L`: `nx x n` Lagrange matrix, `n` = 32 or 64 Chebyshev radii) and the
-//!   FFT along y commutes with `L`: per frequency `f` the block is
-//!   `L hat D_f L^T`, `O(n^2 ny + nx n)` memory and `O(N n)` per product;
-//!   `C_R` then goes through its 2-D FFT. Elsewhere (few radii, or the proxy
-//!   falls back) a dense `nx x nx` block `hat T_f` per frequency, `nx^2 ny`
-//!   values (the `K_*` table transformed in place, so the table and its
-//!   spectra are never held together), `O(nx^2 ny)` per product, with `C_R`
-//!   added in (free, as the blocks are dense anyway). Either form is what a
-//!   [`KernelCache`] keeps.
-//!
-//! The spectra of `q` are stored frequency-major so each product runs over
-//! contiguous memory.
+//! The influence operator `C` on one grid ([`Operator`]): `C_R` by its 2-D
+//! circulant, `C_*` from its `K_*` part (`kstar.rs`) (module docs of [`crate::operator`]).
 
-use faer::linalg::matmul::matmul;
-use faer::{Accum, MatMut, MatRef};
-use rayon::prelude::*;
 use std::sync::Arc;
 use std::time::Instant;
-use wedgecontact_kernel::wedge::{ChebyshevTable, KStarGrid, KStarTable, WedgeOptions};
+use wedgecontact_kernel::wedge::WedgeOptions;
 use wedgecontact_kernel::Par;
 
-use crate::cache::KernelCache;
-use crate::error::{Result, SolverError};
-use crate::fft::{Fft, Work, C64};
-use crate::grid::Grid;
-use crate::memory;
-use crate::scene::Scene;
-
-/// The `K_*` part of an operator on one grid, in the frequency domain along
-/// y: a pure function of the wedge and the grid, kept in a [`KernelCache`]
-/// (scenes differing only in coating or load, and repeated grids, share it).
-#[derive(Debug)]
-pub(crate) struct KStarPart {
-    blocks: Blocks,
-    /// The diagonal `C_R(0, 0) + h^2 K_*(r_i, r_i, 0)`.
-    diag: Vec<f64>,
-    /// `sum_k |C_R + C_*|` of block `m` on line `i`, at `i * ny + m`.
-    abs_sums: Vec<f64>,
-}
-
-/// How the blocks are held.
-#[derive(Debug)]
-enum Blocks {
-    /// The circulant eigenvalues of `C_R + h^2 K_*` along y, `hat T_f[i][k]`
-    /// at `(i * ny + f) * nx + k` (`ny` bins: the period is `2 ny - 2`).
-    Dense(Vec<f64>),
-    /// `h^2 K_*` through the radial Chebyshev proxy, `C_R` apart (its 2-D FFT).
-    LowRank(LowRank),
-}
-
-/// `h^2 K_*(r_i, r_k, m h) = h^2 sum_pq L[i][p] D_m[p][q] L[k][q]`: the FFT
-/// along y commutes with the interpolation, so per bin `f` the block is
-/// `L (h^2 hat D_f) L^T`, an `O(nx n)` product instead of `O(nx^2)`.
-#[derive(Debug)]
-struct LowRank {
-    /// Number `n` of Chebyshev radii.
-    n: usize,
-    /// `L[k][p]` at `k * n + p`.
-    lag: Vec<f64>,
-    /// `h^2 hat D_f[p][q]` at `(f * n + p) * n + q`.
-    dhat: Vec<f64>,
-    /// `D_m[p][q]` at `(p * n + q) * ny + m` (for single entries).
-    d: Vec<f64>,
-}
-
-impl KStarPart {
-    /// Bytes held.
-    pub(crate) fn bytes(&self) -> usize {
-        let blocks = match &self.blocks {
-            Blocks::Dense(hat) => hat.len(),
-            Blocks::LowRank(l) => l.lag.len() + l.dhat.len() + l.d.len(),
-        };
-        8 * (blocks + self.diag.len() + self.abs_sums.len())
-    }
-
-    /// True when the blocks hold `C_R` too (no 2-D FFT of `C_R` is needed).
-    fn holds_cr(&self) -> bool {
-        matches!(self.blocks, Blocks::Dense(_))
-    }
-
-    /// The part for `grid` from the kernel's grid of `K_*` (on the grid's
-    /// radii and `dz = m h`; `cr` gives `C_R`).
-    fn new(table: KStarGrid, cr: &[f64], grid: &Grid, fy: &Fft, par: Par) -> KStarPart {
-        match table {
-            KStarGrid::Dense(t) => Self::dense(t, cr, grid, fy, par),
-            KStarGrid::Chebyshev(c) => Self::low_rank(c, cr, grid, fy, par),
-        }
-    }
-
-    /// Transform `table` in place into the spectra of `C_R + h^2 K_*` along y.
-    fn dense(table: KStarTable, cr: &[f64], grid: &Grid, fy: &Fft, par: Par) -> KStarPart {
-        let (nx, ny, h2) = (grid.nx, grid.ny, grid.h * grid.h);
-        debug_assert_eq!((table.radii.len(), table.dz.len()), (nx, ny));
-        let l = fy.len();
-        let mut hat = table.values;
-        let mut abs_sums = vec![0.0; nx * ny];
-        let mut diag = vec![0.0; nx];
-        for (i, d) in diag.iter_mut().enumerate() {
-            *d = cr[0] + h2 * hat[(i * nx + i) * ny];
-        }
-        // Slab i holds [k][m]: per k, the row sums and the even extension's
-        // spectrum (ny real bins), written frequency-major [f][k] via `tmp`.
-        let slab = |(w, tmp): &mut (Work, Vec<f64>), i: usize, s: &mut [f64], sums: &mut [f64]| {
-            for k in 0..nx {
-                let row = &s[k * ny..(k + 1) * ny];
-                w.x.fill(0.0);
-                for m in 0..ny {
-                    let t = cr[m * nx + i.abs_diff(k)] + h2 * row[m];
-                    sums[m] += t.abs();
-                    w.x[m] = t;
-                    if m > 0 {
-                        w.x[l - m] = t;
-                    }
-                }
-                fy.forward(w);
-                for f in 0..ny {
-                    tmp[f * nx + k] = w.spec[f].re;
-                }
-            }
-            s.copy_from_slice(tmp);
-        };
-        let init = || (fy.work(), vec![0.0; nx * ny]);
-        match par.for_work(nx * nx * ny * 64) {
-            Par::Seq => {
-                let mut w = init();
-                hat.chunks_mut(nx * ny)
-                    .zip(abs_sums.chunks_mut(ny))
-                    .enumerate()
-                    .for_each(|(i, (s, sums))| slab(&mut w, i, s, sums));
-            }
-            Par::Rayon => hat
-                .par_chunks_mut(nx * ny)
-                .zip(abs_sums.par_chunks_mut(ny))
-                .enumerate()
-                .for_each_init(init, |w, (i, (s, sums))| slab(w, i, s, sums)),
-        }
-        KStarPart {
-            blocks: Blocks::Dense(hat),
-            diag,
-            abs_sums,
-        }
-    }
-
-    /// Keep the proxy's factors and the spectra of `h^2 D_m[p][q]` along y.
-    /// The row sums need the interpolated table, one line at a time by two
-    /// matrix products (serial each, so the bits do not depend on the
-    /// threads); the diagonal is summed in the kernel's order (bit for bit
-    /// the dense part's).
-    fn low_rank(c: ChebyshevTable, cr: &[f64], grid: &Grid, fy: &Fft, par: Par) -> KStarPart {
-        let (nx, ny, h2) = (grid.nx, grid.ny, grid.h * grid.h);
-        debug_assert_eq!((c.radii.len(), c.dz.len()), (nx, ny));
-        let (n, l) = (c.degree(), fy.len());
-        let (lag, d) = (c.lagrange(), c.values());
-        let diag: Vec<f64> = (0..nx)
-            .map(|i| {
-                let li = &lag[i * n..(i + 1) * n];
-                let mut e = vec![0.0; n];
-                for (p, &lp) in li.iter().enumerate() {
-                    for (q, eq) in e.iter_mut().enumerate() {
-                        *eq += lp * d[(p * n + q) * ny];
-                    }
-                }
-                let mut k = 0.0;
-                for (lq, eq) in li.iter().zip(&e) {
-                    k += lq * eq;
-                }
-                cr[0] + h2 * k
-            })
-            .collect();
-        // Line i: e[q][m] = sum_p L[i][p] D_m[p][q], then the block row
-        // K[k][m] = sum_q L[k][q] e[q][m] and its sums over k.
-        let lmat = MatRef::from_row_major_slice(lag, nx, n);
-        let line = |(e, row): &mut (Vec<f64>, Vec<f64>), i: usize, sums: &mut [f64]| {
-            matmul(
-                MatMut::from_row_major_slice_mut(e, 1, n * ny),
-                Accum::Replace,
-                MatRef::from_row_major_slice(&lag[i * n..(i + 1) * n], 1, n),
-                MatRef::from_row_major_slice(d, n, n * ny),
-                1.0,
-                faer::Par::Seq,
-            );
-            matmul(
-                MatMut::from_row_major_slice_mut(row, nx, ny),
-                Accum::Replace,
-                lmat,
-                MatRef::from_row_major_slice(e, n, ny),
-                1.0,
-                faer::Par::Seq,
-            );
-            for k in 0..nx {
-                for m in 0..ny {
-                    sums[m] += (cr[m * nx + i.abs_diff(k)] + h2 * row[k * ny + m]).abs();
-                }
-            }
-        };
-        let mut abs_sums = vec![0.0; nx * ny];
-        let init = || (vec![0.0; n * ny], vec![0.0; nx * ny]);
-        match par {
-            Par::Seq => {
-                let mut w = init();
-                abs_sums
-                    .chunks_mut(ny)
-                    .enumerate()
-                    .for_each(|(i, sums)| line(&mut w, i, sums));
-            }
-            Par::Rayon => abs_sums
-                .par_chunks_mut(ny)
-                .enumerate()
-                .for_each_init(init, |w, (i, sums)| line(w, i, sums)),
-        }
-        // Spectra per pair (p, q), [pq][f], then frequency-major [f][pq].
-        let mut spec = vec![0.0; n * n * ny];
-        chunks_fft(par, fy, &mut spec, ny, |w, pq, out| {
-            let row = &d[pq * ny..(pq + 1) * ny];
-            w.x.fill(0.0);
-            for m in 0..ny {
-                let t = h2 * row[m];
-                w.x[m] = t;
-                if m > 0 {
-                    w.x[l - m] = t;
-                }
-            }
-            fy.forward(w);
-            for (o, s) in out.iter_mut().zip(&w.spec) {
-                *o = s.re;
-            }
-        });
-        let mut dhat = vec![0.0; n * n * ny];
-        for pq in 0..n * n {
-            for f in 0..ny {
-                dhat[f * n * n + pq] = spec[pq * ny + f];
-            }
-        }
-        KStarPart {
-            blocks: Blocks::LowRank(LowRank {
-                n,
-                lag: c.lagrange().to_vec(),
-                dhat,
-                d: d.to_vec(),
-            }),
-            diag,
-            abs_sums,
-        }
-    }
-
-    /// `T_m[i][k]` (`cr` gives `C_R`): from the dense spectra by the inverse
-    /// of the even extension's real DFT (`O(ny)`), or from the factors (`O(n^2)`).
-    fn value(
-        &self,
-        cr: &[f64],
-        nx: usize,
-        ny: usize,
-        h2: f64,
-        (i, k, m): (usize, usize, usize),
-    ) -> f64 {
-        match &self.blocks {
-            Blocks::Dense(hat) => {
-                let l = (2 * ny - 2) as f64;
-                let at = |f: usize| hat[(i * ny + f) * nx + k];
-                let sign = if m.is_multiple_of(2) { 1.0 } else { -1.0 };
-                let inner: f64 = (1..ny - 1)
-                    .map(|f| at(f) * (2.0 * std::f64::consts::PI * (f * m) as f64 / l).cos())
-                    .sum();
-                (at(0) + sign * at(ny - 1) + 2.0 * inner) / l
-            }
-            Blocks::LowRank(lr) => {
-                let n = lr.n;
-                let (li, lk) = (&lr.lag[i * n..(i + 1) * n], &lr.lag[k * n..(k + 1) * n]);
-                let star: f64 = (0..n)
-                    .map(|p| {
-                        li[p]
-                            * (0..n)
-                                .map(|q| lr.d[(p * n + q) * ny + m] * lk[q])
-                                .sum::<f64>()
-                    })
-                    .sum();
-                cr[m * nx + i.abs_diff(k)] + h2 * star
-            }
-        }
-    }
-}
-
-impl LowRank {
-    /// `out[i] += sum_k (L hat D_f L^T)[i][k] (re, im)[k]` over `k` in
-    /// `klo..khi` (elsewhere `re`, `im` vanish); `out` is `[re | im][i]`.
-    fn add_product(
-        &self,
-        f: usize,
-        re: &[f64],
-        im: &[f64],
-        (klo, khi): (usize, usize),
-        out: &mut [f64],
-    ) {
-        let n = self.n;
-        let nx = re.len();
-        // u = L^T Q_f
-        let (mut ur, mut ui) = (vec![0.0; n], vec![0.0; n]);
-        for k in klo..khi {
-            let lk = &self.lag[k * n..(k + 1) * n];
-            let (a, b) = (re[k], im[k]);
-            for p in 0..n {
-                ur[p] += lk[p] * a;
-                ui[p] += lk[p] * b;
-            }
-        }
-        // v = hat D_f u
-        let dh = &self.dhat[f * n * n..(f + 1) * n * n];
-        let (mut vr, mut vi) = (vec![0.0; n], vec![0.0; n]);
-        for p in 0..n {
-            (vr[p], vi[p]) = dot2(&dh[p * n..(p + 1) * n], &ur, &ui);
-        }
-        // out += L v
-        let (or, oi) = out.split_at_mut(nx);
-        for i in 0..nx {
-            let (a, b) = dot2(&self.lag[i * n..(i + 1) * n], &vr, &vi);
-            or[i] += a;
-            oi[i] += b;
-        }
-    }
-}
+use super::cache::KernelCache;
+use super::fft::{chunks, chunks_fft, dot2, lanes, Fft, C64};
+use super::kstar::{Blocks, KStarPart};
+use crate::base::error::{Result, SolverError};
+use crate::base::memory;
+use crate::geometry::grid::Grid;
+use crate::model::scene::Scene;
 
 /// `Int_{[x1,x2] x [y1,y2]} dx dy / sqrt(x^2 + y^2)` by the antiderivative
 /// `x asinh(y / |x|) + y asinh(x / |y|)` (its limit 0 on the axes); this is
@@ -354,85 +32,6 @@ pub fn rect_integral(x1: f64, x2: f64, y1: f64, y2: f64) -> f64 {
         a + b
     };
     f(x2, y2) - f(x1, y2) - f(x2, y1) + f(x1, y1)
-}
-
-/// `(dot(t, a), dot(t, b))` in one pass over `t`, bit for bit
-/// [`wedgecontact_kernel::par::dot`]'s
-/// order (four lanes, then the tail): the products' hot loop reads each
-/// block once for the real and imaginary parts and has eight independent sums.
-#[inline]
-fn dot2(t: &[f64], a: &[f64], b: &[f64]) -> (f64, f64) {
-    let n = t.len();
-    debug_assert!(a.len() == n && b.len() == n);
-    let full = n - n % 4;
-    let (mut sa, mut sb) = ([0.0f64; 4], [0.0f64; 4]);
-    for ((x, y), z) in t[..full]
-        .chunks_exact(4)
-        .zip(a[..full].chunks_exact(4))
-        .zip(b[..full].chunks_exact(4))
-    {
-        for l in 0..4 {
-            sa[l] += x[l] * y[l];
-            sb[l] += x[l] * z[l];
-        }
-    }
-    let tail = |v: &[f64]| -> f64 { t[full..].iter().zip(&v[full..]).map(|(x, y)| x * y).sum() };
-    (
-        (sa[0] + sa[1]) + (sa[2] + sa[3]) + tail(a),
-        (sb[0] + sb[1]) + (sb[2] + sb[3]) + tail(b),
-    )
-}
-
-/// The range `klo..khi` of `0..n` holding every `k` with `nonzero(k)`, widened
-/// so that [`dot2`] on it groups the products in the same lanes as on `0..n`:
-/// `klo` a multiple of 4, `khi` a multiple of 4 or `n` (empty: `0..0`).
-fn lanes(n: usize, nonzero: impl Fn(usize) -> bool) -> (usize, usize) {
-    let Some(first) = (0..n).find(|&k| nonzero(k)) else {
-        return (0, 0);
-    };
-    let last = (first..n).rev().find(|&k| nonzero(k)).unwrap_or(first);
-    let full = n - n % 4;
-    let hi = (last + 1).next_multiple_of(4);
-    (first - first % 4, if hi > full { n } else { hi })
-}
-
-/// Run `f(index, chunk)` over `chunk`-sized pieces of `data`, serially or on rayon.
-pub(crate) fn chunks<T, F>(par: Par, data: &mut [T], chunk: usize, f: F)
-where
-    T: Send,
-    F: Fn(usize, &mut [T]) + Sync + Send,
-{
-    match par {
-        Par::Seq => data
-            .chunks_mut(chunk)
-            .enumerate()
-            .for_each(|(i, c)| f(i, c)),
-        Par::Rayon => data
-            .par_chunks_mut(chunk)
-            .enumerate()
-            .for_each(|(i, c)| f(i, c)),
-    }
-}
-
-/// [`chunks`] with FFT work buffers made once per thread (results do not
-/// depend on which thread ran a chunk: `f` overwrites what it reads).
-fn chunks_fft<T, F>(par: Par, fft: &Fft, data: &mut [T], chunk: usize, f: F)
-where
-    T: Send,
-    F: Fn(&mut Work, usize, &mut [T]) + Sync + Send,
-{
-    match par {
-        Par::Seq => {
-            let mut w = fft.work();
-            data.chunks_mut(chunk)
-                .enumerate()
-                .for_each(|(i, c)| f(&mut w, i, c))
-        }
-        Par::Rayon => data
-            .par_chunks_mut(chunk)
-            .enumerate()
-            .for_each_init(|| fft.work(), |w, (i, c)| f(w, i, c)),
-    }
 }
 
 /// The influence operator on one grid.
@@ -816,8 +415,9 @@ impl Operator {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::error::SolverError;
+    use crate::base::error::SolverError;
     use wedgecontact_kernel::par::dot;
+    use wedgecontact_kernel::wedge::KStarGrid;
     use wedgecontact_kernel::wedge::{Face, Wedge};
 
     #[test]
@@ -941,7 +541,7 @@ mod tests {
         scene.lam = f64::INFINITY;
         check_against_dense(&scene, &Grid::new(0.5, 0.25).unwrap(), 1e-13);
         check_against_dense(&scene, &Grid::new(0.5, 1.0 / 3.0).unwrap(), 1e-13);
-        let r = crate::grid::Rectangle {
+        let r = crate::geometry::grid::Rectangle {
             x_lo: -0.25,
             x_hi: 1.0,
             y_half: 0.75,
@@ -985,7 +585,7 @@ mod tests {
         // 65 radii: the proxy applies (degree 32), K_* enters factored.
         let mut scene = Scene::table1(Face::Clamped, 0.0);
         scene.alpha = 1.4;
-        let r = crate::grid::Rectangle {
+        let r = crate::geometry::grid::Rectangle {
             x_lo: -0.25,
             x_hi: 0.25,
             y_half: 1.0 / 32.0,
@@ -1003,7 +603,7 @@ mod tests {
         // table: equal but for rounding; the diagonal bit for bit.
         let mut thin = Scene::table1(Face::Sliding, 0.0);
         thin.alpha = 1.2;
-        let off = crate::grid::Rectangle {
+        let off = crate::geometry::grid::Rectangle {
             x_lo: -0.2,
             x_hi: 0.3,
             y_half: 0.25,
