@@ -72,7 +72,7 @@ impl Operator {
         kernel_tol: f64,
         cache: &KernelCache,
     ) -> Result<usize> {
-        Ok(Self::need(scene, grid, kernel_tol, cache, 0.0)?)
+        Self::need(scene, grid, kernel_tol, cache, 0.0)
     }
 
     /// [`Operator::bytes_for`] with the rectangle moved `shift` away from the edge.
