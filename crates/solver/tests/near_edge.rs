@@ -16,7 +16,8 @@ fn near(face: Face, gap: f64) -> Scene {
 
 #[test]
 fn near_edge_scene_is_refused_naming_lam_minus_eps() {
-    for face in [Face::Sliding, Face::Clamped, Face::Free] {
+    // (Problem A at 90 degrees is the mirror image, no Psi line: it solves.)
+    for face in [Face::Clamped, Face::Free] {
         // The paper's rectangle S reaches to 1e-9 from the edge (the automatic
         // one would snap to the contact, 1/16 from it).
         let opts = SolveOptions {
@@ -53,10 +54,13 @@ fn near_edge_scene_is_refused_naming_lam_minus_eps() {
 
 #[test]
 fn far_from_the_edge_the_need_is_the_operator_bound() {
-    // Table 1's scene (lam - eps = 0.5): the K_* transient is below the
-    // dense table that `operator_bytes` already counts.
+    // Table 1's scene (lam - eps = 0.5): the K_* transient (Bessel rows,
+    // 4.8 MB at h = 1/16) is counted on top of the operator bound, and small.
     let grid = Grid::new(0.5, 1.0 / 16.0).unwrap();
     let scene = Scene::table1(Face::Clamped, 0.0);
     let need = Operator::bytes_for(&scene, &grid, 1e-10, &KernelCache::new()).unwrap();
-    assert_eq!(need, Operator::bytes_needed(&grid));
+    assert!(
+        need >= Operator::bytes_needed(&grid) && need < 8 << 20,
+        "{need}"
+    );
 }
