@@ -75,6 +75,9 @@ fn general_route_matches_the_mirror_from_1e_minus_300_to_1e300() {
                 (m - want).abs() <= 1e-15 * want,
                 "mirror route at {t:e}: {m:e}"
             );
+            if r == x && dz == 0.0 {
+                continue; // green is inf at R = 0 (documented)
+            }
             let g = exact.green(r, x, dz).unwrap();
             let g_want = want + 1.0 / (r - x).hypot(dz);
             assert!(
