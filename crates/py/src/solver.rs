@@ -49,6 +49,7 @@ pub fn solver_err(py: Python<'_>, e: SolverError) -> PyErr {
             attempts,
         ),
         SolverError::Interrupted => PyKeyboardInterrupt::new_err("solve interrupted"),
+        SolverError::NearEdge { .. } => PyValueError::new_err(e.to_string()),
         // What is left of this error after the solver's checks is the grid
         // of a given h (too large a rectangle or load names its parameter).
         SolverError::TooLarge { .. } => {

@@ -55,6 +55,7 @@ use serde::Serialize;
 use crate::base::error::{Result, SolverError};
 use crate::geometry::grid::Grid;
 use crate::model::scene::{Load, Scene};
+use crate::operator::Operator;
 use crate::report::solution::{ForceValue, Solution, Timings};
 use crate::solving::equilibrium::{solve_grid, GridSolution, Warm};
 use crate::solving::SolveOptions;
@@ -533,6 +534,14 @@ pub fn run_from(
     levels: &mut Vec<GridSolution>,
 ) -> Result<Solution> {
     levels.clear();
+    // Every grid the refinement considers is checked against the memory
+    // budget with its K_* table's transient, before anything is built.
+    let checked = |h: f64| -> Result<Grid> {
+        let grid = grid_for(h)?;
+        Operator::check_fits(scene, &grid, opts.kernel_tol(), &opts.cache)?;
+        Ok(grid)
+    };
+    let grid_for: &dyn Fn(f64) -> Result<Grid> = &checked;
     let kind = Kind::of(scene);
     let mut hist = History {
         start: Instant::now(),
