@@ -40,11 +40,10 @@ from hypothesis import strategies as st
 import wedgecontact as wc
 from wedgecontact.study.checks import operator_matrix
 
-# The smallest gap lam - eps drawn. The accepted range goes down to 1e-9, but
-# scenes closer to the edge than about 1e-4 exhaust the memory budget or take
-# minutes until the near-edge fix of issue 19 item 1 (another branch) lands.
-# TEMPORARY on branch s5-robust: after that merge the coordinator sets 1e-9.
-LAM_GAP_MIN = 1e-4
+# The smallest gap lam - eps drawn: the bottom of the accepted range. Scenes
+# whose Psi line would not fit the memory budget raise ValueError naming
+# lam - eps (issue 19 item 1) before anything is allocated.
+LAM_GAP_MIN = 1e-9
 
 DEEP = os.environ.get("WEDGECONTACT_FUZZ", "") == "deep"
 EXAMPLES = int(os.environ.get("WEDGECONTACT_FUZZ_EXAMPLES", "0")) or (400 if DEEP else 30)
@@ -340,6 +339,9 @@ def run_case(kw: Dict[str, Any], opts: Dict[str, Any]) -> str:
 @settings(
     max_examples=EXAMPLES,
     deadline=None,
+    # The default suite draws the same cases on every run (CI must not flake);
+    # the deep profile explores afresh.
+    derandomize=not DEEP,
     suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large],
     print_blob=True,
 )

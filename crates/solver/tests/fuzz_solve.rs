@@ -19,6 +19,7 @@
 #![allow(clippy::needless_range_loop)]
 
 use proptest::prelude::*;
+use proptest::test_runner::RngSeed;
 use std::f64::consts::{FRAC_PI_2, PI};
 use std::time::{Duration, Instant};
 use wedgecontact_kernel::wedge::{Wedge, ALPHA_MIN, FREE_ALPHA_MIN};
@@ -26,12 +27,10 @@ use wedgecontact_solver::{
     solve, Face, ForceValue, Load, Profile, Scene, Solution, SolveOptions, SolverError,
 };
 
-/// The smallest gap `lam - eps` drawn. The accepted range goes down to 1e-9,
-/// but closer to the edge than about 1e-4 a scene exhausts the memory budget
-/// or takes minutes until the near-edge fix of issue 19 item 1 (another
-/// branch) lands. TEMPORARY on branch s5-robust: after that merge the
-/// coordinator sets 1e-9.
-const LAM_GAP_MIN: f64 = 1e-4;
+/// The smallest gap `lam - eps` drawn: the bottom of the accepted range.
+/// Scenes whose Psi line would not fit the memory budget fail with
+/// `SolverError::NearEdge` before anything is allocated (issue 19 item 1).
+const LAM_GAP_MIN: f64 = 1e-9;
 
 /// A solve slower than this fails (issue 19: an accepted scene answers
 /// within about a minute; wall time on a shared machine).
@@ -355,7 +354,13 @@ fn check(s: &Scene, opts: &SolveOptions, sol: &Solution) -> std::result::Result<
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: cases(), ..ProptestConfig::default() })]
+    // The default suite draws the same cases on every run (CI must not
+    // flake); the deep profile explores afresh.
+    #![proptest_config(ProptestConfig {
+        cases: cases(),
+        rng_seed: if deep() { RngSeed::Random } else { RngSeed::Fixed(19) },
+        ..ProptestConfig::default()
+    })]
     /// A checked solution or a typed error, within the deadline.
     #[test]
     fn solve_answers_checked_or_typed((scene, opts) in case()) {

@@ -158,7 +158,10 @@ fn force_converges_at_second_order_and_estimate_brackets_error() {
     assert!(auto.h > 1.0 / 256.0, "h = {}", auto.h);
     let unc = (fine - reference).abs() / fine;
     let actual = (auto.force / fine - 1.0).abs();
-    assert!(unc < actual / 2.0, "reference uncertainty {unc:e}, actual {actual:e}");
+    assert!(
+        unc < actual / 2.0,
+        "reference uncertainty {unc:e}, actual {actual:e}"
+    );
     assert!(actual + unc <= 1e-4, "actual {actual:e} + {unc:e}");
     assert!(
         auto.error_estimate >= actual + unc && auto.error_estimate < 1e-4,
