@@ -251,13 +251,9 @@ def check_solution(scene: wc.Scene, sol: Any, given_h: Optional[float]) -> None:
     g = delta_grid + rot - heights(scene, X, Y)
     allowed = np.isfinite(g)
     if scene.force is not None:
-        # Force control promises P to 1e-9. KNOWN BUG (test_force_control_accuracy
-        # below, xfail): the iteration's residual is relative to max |g| over the
-        # rectangle, not to max g, so a small indentation under a punch high over
-        # the rectangle gets P only to about residual_tol * max |g| / max g.
-        g_max = float(np.max(g[allowed]))
-        slack = sol.residual_tol * float(np.max(np.abs(g[allowed]))) / max(g_max, 1e-300)
-        gate = 1e-7 + 100.0 * slack
+        # Force control promises P to 1e-9 (a solve that cannot meet it raises:
+        # test_force_control_never_returns_a_missed_force below).
+        gate = 1e-9 + 4e-16
         assert abs(sol.force / scene.force - 1.0) <= gate, (sol.force, scene.force, gate)
         if scene.center is not None:
             H = mid + float((X * q).sum() / q.sum())
@@ -269,7 +265,7 @@ def check_solution(scene: wc.Scene, sol: Any, given_h: Optional[float]) -> None:
     if sol.no_contact:
         assert sol.force == 0.0 and not q.any()
         # No node may have a gap above the iteration's tolerance (relative to
-        # max |g|: the known bug above lets delta = 1e-12 give no contact).
+        # max |g| over the rectangle, so delta = 1e-12 may give no contact).
         tol_g = sol.residual_tol * float(np.max(np.abs(g[allowed])))
         assert np.all(g[allowed] <= tol_g) or scene.force is not None
         return
@@ -421,12 +417,12 @@ def test_regressions(kw, opts, exc, fragment):
     assert fragment in str(info.value)
 
 
-@pytest.mark.xfail(strict=True, reason="known bug: force control reaches P to ~1e-5, not 1e-9")
-def test_force_control_accuracy():
+def test_force_control_never_returns_a_missed_force():
     # Found by the fuzzing: one node in contact under a cone, a coating with
-    # beta ~ 1. P is prescribed, the result is 7.8e-6 off (1e-9 promised): the
-    # iteration's residual is relative to max |g| = 1.4 (the cone's height at
-    # the rectangle's corners), not to the indentation 1.5e-5 at the apex.
+    # beta ~ 1. The iteration's residual is relative to max |g| = 1.4 (the
+    # cone's height at the rectangle's corners), not to the indentation 1.5e-5
+    # at the apex, so the bracket on delta collapsed with P 7.8e-6 off and that
+    # P was returned (1e-9 promised). Now such a solve raises.
     scene = wc.Scene(
         nu=0.45,
         eps=1.0,
@@ -436,8 +432,13 @@ def test_force_control_accuracy():
         punch=wc.Punch.cone(slope=1.0),
         force=1.0758131224546937e-06,
     )
-    sol = wc.solve(scene, h=0.25)
-    assert abs(sol.force / scene.force - 1.0) <= 1e-8
+    try:
+        sol = wc.solve(scene, h=0.25)
+    except wc.ConvergenceError as e:
+        assert e.method == "force control (delta)"
+        assert "misses the given force" in e.hint
+    else:
+        assert abs(sol.force / scene.force - 1.0) <= 1e-9
 
 
 def test_the_check_can_fail():

@@ -364,7 +364,16 @@ pub fn kernel_err(e: KernelError) -> PyErr {
         KernelError::InvalidInput { .. }
         | KernelError::InvalidName { .. }
         | KernelError::LengthMismatch { .. } => PyValueError::new_err(e.to_string()),
-        KernelError::Numerical(_) => PyRuntimeError::new_err(e.to_string()),
+        // A method of the kernel that failed (the Fredholm collocation): the
+        // project's exception for a method that fails, not a bare RuntimeError.
+        KernelError::Numerical(_) => ConvergenceError::new_err((
+            e.to_string(),
+            "kernel".to_string(),
+            0usize,
+            f64::NAN,
+            "the wedge kernel's collocation failed; report the wedge (alpha, nu, face)".to_string(),
+            Vec::<f64>::new(),
+        )),
     }
 }
 

@@ -264,7 +264,8 @@ fn check(s: &Scene, opts: &SolveOptions, sol: &Solution) -> std::result::Result<
     let mid = if s.lam.is_finite() { s.lam } else { 0.0 };
     match s.load {
         Load::Force { force, center } => {
-            if (sol.force / force - 1.0).abs() > 1e-7 {
+            // Force control promises P to 1e-9, or raises.
+            if (sol.force / force - 1.0).abs() > 1e-9 + 4e-16 {
                 return Err(format!("P = {} for the force {force}", sol.force));
             }
             if let Some(c) = center {

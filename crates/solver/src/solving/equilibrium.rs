@@ -333,7 +333,23 @@ impl Inner<'_> {
             }
             if let Some((dh, _)) = hi {
                 if dh - lo.0 <= 1e-15 * dh.abs().max(lo.0.abs()) {
-                    return Ok((d, e));
+                    // The bracket on delta is down to rounding, yet P misses
+                    // FORCE_TOL: the inner iteration's tolerance (relative to
+                    // the gap's range over the rectangle) is coarser than
+                    // this load. Such a P is never returned as the answer.
+                    return Err(SolverError::Convergence {
+                        method: "force control (delta)".into(),
+                        iterations: self.iterations,
+                        residual: (e.force / force - 1.0).abs(),
+                        hint: format!(
+                            "delta is pinned to rounding, but P misses the given force by {:.1e} \
+                             relative (promised {FORCE_TOL:.0e}): the load is small against the gap's \
+                             range over the rectangle; use displacement control, or a punch and \
+                             rectangle of the contact's size",
+                            (e.force / force - 1.0).abs()
+                        ),
+                        attempts: Vec::new(),
+                    });
                 }
             }
             prev = last.take();
