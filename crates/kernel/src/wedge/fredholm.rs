@@ -164,6 +164,23 @@ fn q_matrix(mode: &Mode, nu: f64, u: &[f64], w: &[f64]) -> Result<Vec<f64>> {
     Ok(q)
 }
 
+/// Nystrom nodes for the Psi line: the integrand decays like `e^{-min(pi/2, b) u}`.
+pub(crate) fn psi_nodes(rate: f64, tol: f64) -> (usize, f64) {
+    let decay = rate.min(0.5 * PI);
+    let u_max = ((1.0 / tol).ln() + 2.0) / decay;
+    // Four nodes per unit of u resolve the log-periodic oscillation of
+    // K~_{iu}(s x) at the small s that still carry weight above tol: at the
+    // default tol (u_max = 16, 64 nodes) the Psi line is within ~5e-12 of its
+    // converged value for the spec's checkpoints (3 per unit gave ~1e-9; on
+    // thin wedges, alpha = 0.2 clamped, 3 per unit gave 1.3e-8, 4 gave 1.5e-10).
+    // No cap: u_max ~ 12 / alpha, 1000 nodes at ALPHA_MIN.
+    let n = ((PSI_NODES_PER_UNIT * u_max).ceil() as usize).max(24);
+    (n, u_max)
+}
+
+/// Gauss nodes per unit of `u` in the Psi line.
+const PSI_NODES_PER_UNIT: f64 = 4.0;
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -2,14 +2,16 @@
 
 use serde::{Deserialize, Serialize};
 use std::collections::HashMap;
-use std::f64::consts::PI;
 use std::sync::{Arc, Mutex};
 
 use super::conical::ConicalPart;
 use super::face::{check_wedge, Face, Mode};
-use super::fredholm::PsiPart;
+use super::fredholm::{psi_nodes, PsiPart};
 use super::proxy;
-use super::reach::{self, pow2, scale_exponent, KSTAR_BYTES_MAX, RADIUS_MAX, RADIUS_MIN};
+use super::reach::{
+    self, in_range, mirror, pow2, scale_exponent, zeta_minus_one, DZ, KSTAR_BYTES_MAX, RADII,
+    RADIUS_MAX,
+};
 use super::sgrid::{
     bessel_rows, order_budgets, table_plan, RowShared, Rows, SGrid, SPlan, S_BLOCK,
 };
@@ -771,114 +773,5 @@ unsafe fn zero_upper() {
     std::arch::x86_64::_mm256_zeroupper();
 }
 
-/// Mirror image `1/sqrt((r + x)^2 + dz^2)` (Problem A at 90 degrees); by
-/// `hypot` where a square would leave the range of `f64`.
-fn mirror(r: f64, x: f64, dz: f64) -> f64 {
-    let big = r.max(x).max(dz.abs());
-    if (1e-150..=1e150).contains(&big) {
-        1.0 / ((r + x).powi(2) + dz * dz).sqrt()
-    } else {
-        1.0 / (0.5 * r + 0.5 * x).hypot(0.5 * dz) * 0.5
-    }
-}
-
-/// What [`Wedge::k_star`] accepts for a radius.
-const RADII: &str = "in [1e-300, 1e300] (distances from the edge)";
-/// What [`Wedge::k_star`] accepts for `dz`.
-const DZ: &str = "finite with |dz| <= 1e300";
-
-fn in_range(v: f64) -> bool {
-    (RADIUS_MIN..=RADIUS_MAX).contains(&v)
-}
-
-/// `zeta - 1 = ((r - x)^2 + dz^2) / (2 r x)`, exact near `zeta = 1`.
-fn zeta_minus_one(r: f64, x: f64, dz: f64) -> f64 {
-    ((r - x).powi(2) + dz * dz) / (2.0 * r * x)
-}
-
-/// Nystrom nodes for the Psi line: the integrand decays like `e^{-min(pi/2, b) u}`.
-fn psi_nodes(rate: f64, tol: f64) -> (usize, f64) {
-    let decay = rate.min(0.5 * PI);
-    let u_max = ((1.0 / tol).ln() + 2.0) / decay;
-    // Four nodes per unit of u resolve the log-periodic oscillation of
-    // K~_{iu}(s x) at the small s that still carry weight above tol: at the
-    // default tol (u_max = 16, 64 nodes) the Psi line is within ~5e-12 of its
-    // converged value for the spec's checkpoints (3 per unit gave ~1e-9; on
-    // thin wedges, alpha = 0.2 clamped, 3 per unit gave 1.3e-8, 4 gave 1.5e-10).
-    // No cap: u_max ~ 12 / alpha, 1000 nodes at ALPHA_MIN.
-    let n = ((PSI_NODES_PER_UNIT * u_max).ceil() as usize).max(24);
-    (n, u_max)
-}
-
-/// Gauss nodes per unit of `u` in the Psi line.
-const PSI_NODES_PER_UNIT: f64 = 4.0;
-
 #[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::bessel::k_imag_scaled_unchecked;
-    use crate::quadrature::gauss_legendre;
-
-    /// The first line of (3.1)/(3.4) the long way: the double integral over
-    /// `u` and `s` of the Bessel products, with no use of identity I1.
-    fn first_line_by_bessel_route(w: &Wedge, r: f64, x: f64, dz: f64) -> f64 {
-        let modes = Mode::of(w.face(), w.alpha(), w.nu());
-        // The u integrand decays like e^{-b u}: to b u = 30 (at least 16), 25 nodes per unit.
-        let u_max = (30.0 / modes[0].rate()).max(16.0);
-        let (u, wu) = gauss_legendre((25.0 * u_max) as usize, 0.0, u_max);
-        let sg = SGrid::new(r + x, dz, modes[0].rate(), 1e-11, u_max, false);
-        let mut total = 0.0;
-        for (&u, &wu) in u.iter().zip(&wu) {
-            let wm = if modes.len() == 1 {
-                modes[0].w(u)
-            } else {
-                0.5 * (modes[0].w(u) - modes[1].w(u))
-            };
-            // sh(pi u) [W - cth(pi u)] K K  =  (1 - e^{-2 pi u})/2 [W - cth] K~ K~.
-            let c = 0.5 * (1.0 - (-2.0 * PI * u).exp()) * (wm - 1.0 / (PI * u).tanh());
-            let s_int = sg.integrate(
-                |k| {
-                    let s = sg.node(k);
-                    k_imag_scaled_unchecked(u, s * x) * k_imag_scaled_unchecked(u, s * r)
-                },
-                dz,
-            );
-            total += wu * c * s_int;
-        }
-        4.0 / (PI * PI) * total
-    }
-
-    #[test]
-    fn bessel_route_and_conical_route_agree() {
-        for (face, alpha) in [
-            (Face::Clamped, PI / 2.0),
-            (Face::Free, PI / 2.0),
-            (Face::Sliding, 1.2),
-        ] {
-            let w = Wedge::new(alpha, 0.3, face).unwrap();
-            for (r, x, dz) in [(1.0, 1.0, 0.0), (0.6, 1.4, 0.5), (0.8, 1.1, 1.5)] {
-                let a = w.k_star_first_line(r, x, dz);
-                let b = first_line_by_bessel_route(&w, r, x, dz);
-                assert!((a - b).abs() < 2e-12, "{face:?} ({r},{x},{dz}): {a} vs {b}");
-            }
-        }
-    }
-
-    #[test]
-    fn bessel_route_and_conical_route_agree_on_thin_wedges() {
-        // Thin wedges: h(u) varies on the scale 1/b, omega and F1 on the scale b.
-        for (face, alpha) in [
-            (Face::Sliding, 0.3),
-            (Face::Clamped, 0.2),
-            (Face::Free, 0.4),
-        ] {
-            let w = Wedge::new(alpha, 0.3, face).unwrap();
-            for (r, x, dz) in [(1.0, 1.0, 0.0), (0.6, 1.4, 0.3), (0.5, 0.5, 0.2)] {
-                let a = w.k_star_first_line(r, x, dz);
-                let b = first_line_by_bessel_route(&w, r, x, dz);
-                let err = (a - b).abs() * (r + x);
-                assert!(err < 1e-9, "{face:?} {alpha} ({r},{x},{dz}): {a} vs {b}");
-            }
-        }
-    }
-}
+mod tests;

@@ -76,6 +76,31 @@ pub(crate) fn gib(bytes: f64) -> f64 {
     bytes / (1u64 << 30) as f64
 }
 
+/// Mirror image `1/sqrt((r + x)^2 + dz^2)` (Problem A at 90 degrees); by
+/// `hypot` where a square would leave the range of `f64`.
+pub(crate) fn mirror(r: f64, x: f64, dz: f64) -> f64 {
+    let big = r.max(x).max(dz.abs());
+    if (1e-150..=1e150).contains(&big) {
+        1.0 / ((r + x).powi(2) + dz * dz).sqrt()
+    } else {
+        1.0 / (0.5 * r + 0.5 * x).hypot(0.5 * dz) * 0.5
+    }
+}
+
+/// What [`Wedge::k_star`](super::Wedge::k_star) accepts for a radius.
+pub(crate) const RADII: &str = "in [1e-300, 1e300] (distances from the edge)";
+/// What [`Wedge::k_star`](super::Wedge::k_star) accepts for `dz`.
+pub(crate) const DZ: &str = "finite with |dz| <= 1e300";
+
+pub(crate) fn in_range(v: f64) -> bool {
+    (RADIUS_MIN..=RADIUS_MAX).contains(&v)
+}
+
+/// `zeta - 1 = ((r - x)^2 + dz^2) / (2 r x)`, exact near `zeta = 1`.
+pub(crate) fn zeta_minus_one(r: f64, x: f64, dz: f64) -> f64 {
+    ((r - x).powi(2) + dz * dz) / (2.0 * r * x)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
