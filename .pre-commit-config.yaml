@@ -12,7 +12,7 @@ repos:
         pass_filenames: false
       - id: cargo-clippy
         name: cargo clippy (warnings are errors)
-        entry: cargo clippy --workspace --all-targets --profile test -- -D warnings
+        entry: cargo clippy --workspace --all-targets --profile ci -- -D warnings
         language: system
         types: [rust]
         pass_filenames: false

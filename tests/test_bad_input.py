@@ -159,7 +159,7 @@ CAUSES = [
             wc.PhysicalScene(G=7e9, nu=0.25, R1=0.04, R2=0.1, a=0.03, b=0.02, c=0.01, P=1e14)
         ),
         ValueError,
-        "invalid P = 1e+14 N: must be small enough for the contact to fit the memory budget",
+        "invalid P = 1e14 N: must be small enough for the contact to fit the memory budget",
     ),
     # a rectangle too large even on its coarsest grid names eps
     ("eps too large", lambda: wc.solve(wc.Scene(eps=1e4, lam=INF)), ValueError, "invalid eps"),

@@ -3,7 +3,6 @@ conversion are Rust's (``wedgecontact_solver::units``)."""
 
 from __future__ import annotations
 
-import re
 from typing import Any, ClassVar, Dict, List, Optional, Tuple
 
 import numpy as np
@@ -84,25 +83,11 @@ class PhysicalScene(_core.PhysicalScene):
             raise self._in_si(e) from None
         return PhysicalSolution(self, sol)
 
-    # The dimensionless parameters that the solve's checks may name, and the
-    # SI keys they come from (the others are checked on the SI keys already).
-    _SI_KEYS: ClassVar[Dict[str, Tuple[str, str]]] = {
-        "force": ("P", "N"),
-        "delta": ("delta", "m"),
-        "eps": ("c", "m"),
-    }
-
     def _in_si(self, e: ValueError) -> ValueError:
-        """``e`` naming the SI key instead of the dimensionless parameter (the
-        dimensionless value kept in the message); other errors unchanged."""
-        m = re.match(r"invalid (force|delta|eps) = ([^:]+): (.*)\Z", str(e), re.S)
-        if type(e) is not ValueError or m is None:
-            return e
-        key, unit = self._SI_KEYS[m.group(1)]
-        return ValueError(
-            f"invalid {key} = {getattr(self, key):.6g} {unit}: {m.group(3)} (dimensionless: "
-            f"{m.group(1)} = {m.group(2)})"
-        )
+        """``e`` naming the SI key instead of the dimensionless parameter (Rust's
+        ``PhysicalScene::message_in_si``); other errors unchanged."""
+        message = self.message_in_si(str(e)) if type(e) is ValueError else None
+        return e if message is None else ValueError(message)
 
     def _solve_curve(self, scenes: List[Any], warm: bool, **options: Any) -> List[Any]:
         """:meth:`Scene._solve_curve` on the dimensionless scenes, in SI units."""

@@ -62,6 +62,11 @@ fn general_route_matches_the_mirror_from_1e_minus_300_to_1e300() {
     for t in scales() {
         for (r, x, dz) in shapes {
             let (r, x, dz) = (r * t, x * t, dz * t);
+            if r.min(x) < 1e-300 || r.max(x).max(dz) > 1e300 {
+                // Scaled out of the accepted range: a named error, not a value.
+                assert!(w.k_star(r, x, dz).is_err(), "({r:e}, {x:e}, {dz:e})");
+                continue;
+            }
             let want = mirror(r, x, dz);
             let got = w.k_star(r, x, dz).unwrap();
             // tol 1e-10 relative to 1/(r + x), with a factor 3 of room

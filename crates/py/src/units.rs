@@ -184,6 +184,11 @@ impl PyPhysicalScene {
         Ok(PyScene::wrap(inner))
     }
 
+    /// `message` (of the dimensionless solve) naming the SI key, or None.
+    fn message_in_si(&self, message: &str) -> Option<String> {
+        self.inner.message_in_si(message)
+    }
+
     /// A solution of this scene's dimensionless scene in SI units.
     fn solution_to_si(&self, sol: &PySolution) -> PyPhysicalSolution {
         PyPhysicalSolution {

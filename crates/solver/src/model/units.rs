@@ -228,6 +228,34 @@ impl PhysicalScene {
         2.0 * PI * self.theta()
     }
 
+    /// An error message of the dimensionless solve that names `force`,
+    /// `delta` or `eps` (`"invalid force = 2.5: cause"`), restated with the SI
+    /// key it comes from (`P` in N, `delta` or `c` in m) and its SI value, the
+    /// dimensionless value kept in brackets; `None` for any other message.
+    ///
+    /// ```
+    /// use wedgecontact_solver::units::PhysicalScene;
+    /// let json = r#"{"G": 8e10, "R1": 0.008, "R2": 0.05, "a": 0.005, "b": 0.005,
+    ///                "c": 0.0025, "P": 1e14}"#;
+    /// let scene: PhysicalScene = serde_json::from_str(json).unwrap();
+    /// let m = scene.message_in_si("invalid force = 2.5e8: too large").unwrap();
+    /// assert_eq!(m, "invalid P = 1e14 N: too large (dimensionless: force = 2.5e8)");
+    /// assert!(scene.message_in_si("invalid h: too small").is_none());
+    /// ```
+    pub fn message_in_si(&self, message: &str) -> Option<String> {
+        let (name, rest) = message.strip_prefix("invalid ")?.split_once(" = ")?;
+        let (value, cause) = rest.split_once(": ")?;
+        let (key, unit, si) = match name {
+            "force" => ("P", "N", self.force?),
+            "delta" => ("delta", "m", self.delta?),
+            "eps" => ("c", "m", self.c),
+            _ => return None,
+        };
+        Some(format!(
+            "invalid {key} = {si:e} {unit}: {cause} (dimensionless: {name} = {value})"
+        ))
+    }
+
     /// Check the physical parameters; the error names the key (`G`, `R1`, ...).
     /// The wedge (`face`, `alpha`, `nu`) by the kernel's `check_wedge`, `beta` by [`Scene::validate`].
     pub fn validate(&self) -> Result<()> {
