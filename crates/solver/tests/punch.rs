@@ -205,10 +205,11 @@ fn flat_punches_refuse_a_tolerance_where_the_rim_correction_fails() {
         tol: 1e-2,
         ..Default::default()
     };
+    // Refused as unsupported, naming why, with what to pass instead.
     let refused = |s: &Scene| match solve(s, &by_tol) {
-        Err(wedgecontact_solver::SolverError::InvalidInput { name, range, .. }) => {
-            assert_eq!(name, "tol");
-            range
+        Err(wedgecontact_solver::SolverError::Unsupported { why, instead, .. }) => {
+            assert!(instead.contains("fixed node spacing h"), "{instead}");
+            why
         }
         other => panic!("{other:?}"),
     };
