@@ -36,3 +36,27 @@ pub fn same_len(lens: &[(&str, usize)]) -> PyResult<()> {
 pub fn to_py<'py, T: serde::Serialize>(py: Python<'py>, value: &T) -> PyResult<Bound<'py, PyAny>> {
     pythonize::pythonize(py, value).map_err(PyErr::from)
 }
+
+/// Hash of a frozen class by its JSON form (equal forms hash equal).
+pub fn hash_of_json(json: &str) -> u64 {
+    use std::hash::{Hash, Hasher};
+    let mut h = std::collections::hash_map::DefaultHasher::new();
+    json.hash(&mut h);
+    h.finish()
+}
+
+/// `Name(key=value, ...)` from a class's serde dict; `None` values are left
+/// out when `skip_none` (the optional keys a caller did not set).
+pub fn repr_of_dict(
+    name: &str,
+    d: &Bound<'_, pyo3::types::PyDict>,
+    skip_none: bool,
+) -> PyResult<String> {
+    let mut parts = Vec::new();
+    for (k, v) in d.iter() {
+        if !(skip_none && v.is_none()) {
+            parts.push(format!("{}={}", k.str()?, v.repr()?));
+        }
+    }
+    Ok(format!("{name}({})", parts.join(", ")))
+}

@@ -15,7 +15,7 @@ use wedgecontact_solver::{
     curve, solve, table1, Load, Profile, Scene, Solution, SolveOptions, SolverError,
 };
 
-use crate::convert::{same_len, slice, to_numpy, to_py};
+use crate::convert::{hash_of_json, repr_of_dict, same_len, slice, to_numpy, to_py};
 
 use crate::errors::{
     attempts, convergence_err, domain_err, kernel_err, no_panic, panic_err, tolerance_err,
@@ -467,19 +467,12 @@ impl PyScene {
     }
 
     fn __hash__(&self) -> PyResult<u64> {
-        use std::hash::{Hash, Hasher};
-        let mut h = std::collections::hash_map::DefaultHasher::new();
-        self.to_json()?.hash(&mut h);
-        Ok(h.finish())
+        Ok(hash_of_json(&self.to_json()?))
     }
 
     fn __repr__(slf: &Bound<'_, Self>) -> PyResult<String> {
         let d = slf.get().to_dict(slf.py())?;
-        let mut parts = Vec::new();
-        for (k, v) in d.iter() {
-            parts.push(format!("{}={}", k.str()?, v.repr()?));
-        }
-        Ok(format!("{}({})", slf.get_type().name()?, parts.join(", ")))
+        repr_of_dict(&slf.get_type().name()?.to_string(), &d, false)
     }
 
     fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<(Bound<'py, PyAny>, (String,))> {

@@ -9,7 +9,7 @@ use pyo3::sync::PyOnceLock;
 use pyo3::types::{PyDict, PyTuple, PyType};
 use wedgecontact_solver::units::{PhysicalScene, PhysicalSolution};
 
-use crate::convert::to_py;
+use crate::convert::{hash_of_json, repr_of_dict, to_py};
 use crate::schema::{fields_of, from_form, to_form, unexpected};
 use crate::solver::{in_file, points, solver_err, PyScene, PySolution};
 
@@ -205,21 +205,12 @@ impl PyPhysicalScene {
     }
 
     fn __hash__(&self) -> PyResult<u64> {
-        use std::hash::{Hash, Hasher};
-        let mut h = std::collections::hash_map::DefaultHasher::new();
-        self.to_json()?.hash(&mut h);
-        Ok(h.finish())
+        Ok(hash_of_json(&self.to_json()?))
     }
 
     fn __repr__(slf: &Bound<'_, Self>) -> PyResult<String> {
         let d = slf.get().to_dict(slf.py())?;
-        let mut parts = Vec::new();
-        for (k, v) in d.iter() {
-            if !v.is_none() {
-                parts.push(format!("{}={}", k.str()?, v.repr()?));
-            }
-        }
-        Ok(format!("{}({})", slf.get_type().name()?, parts.join(", ")))
+        repr_of_dict(&slf.get_type().name()?.to_string(), &d, true)
     }
 
     fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<(Bound<'py, PyAny>, (String,))> {
