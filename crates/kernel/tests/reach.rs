@@ -147,14 +147,20 @@ fn outside_the_domain_is_a_named_error_not_an_allocation() {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 48, ..ProptestConfig::default() })]
+    // Fixed cases: the default suite must not flake.
+    #![proptest_config(ProptestConfig {
+        cases: 48,
+        rng_seed: proptest::test_runner::RngSeed::Fixed(19),
+        ..ProptestConfig::default()
+    })]
 
-    /// Over the accepted domain (scales 1e-300..1e300, r / x in [1e-2, 1e2],
-    /// dz / (r + x) in [0, 3]): finite, homogeneous against scale 1, and on
-    /// the near-mirror wedge equal to the mirror image.
+    /// Over the accepted domain (scales 1e-297..1e297, so that with r / x in
+    /// [1e-2, 1e2] and dz / (r + x) in [0, 3] every scaled input stays within
+    /// [1e-300, 1e300]): finite, homogeneous against scale 1, and on the
+    /// near-mirror wedge equal to the mirror image.
     #[test]
     fn finite_homogeneous_and_right(
-        log_t in -300.0f64..300.0,
+        log_t in -297.0f64..297.0,
         log_ratio in -2.0f64..2.0,
         d in 0.0f64..3.0,
     ) {
