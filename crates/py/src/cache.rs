@@ -5,6 +5,9 @@ use std::sync::LazyLock;
 
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
+use pyo3::types::PyDict;
+
+use crate::solver::{run_cancellable, solver_err, PyScene};
 use wedgecontact_solver::cache::KernelCache;
 
 /// The process's cache: solves, sweeps, curves and Table 1 share it.
@@ -58,10 +61,39 @@ impl PyKernelCache {
     }
 }
 
-/// The operator's memory estimate for `nx x ny` nodes (bytes).
+/// Bytes a solve needs on its finest grid: `operator_bytes(scene, h, **options)`
+/// (the `K_*` part in its form, built into the process cache where the
+/// kernel's proxy may hold, `C_R` and the iteration's working set), or
+/// `operator_bytes(nx, ny)`, the least a grid of `nx x ny` nodes needs.
 #[pyfunction]
-fn operator_bytes(nx: usize, ny: usize) -> usize {
-    wedgecontact_solver::memory::operator_bytes(nx, ny)
+#[pyo3(signature = (scene_or_nx, h_or_ny, **options))]
+fn operator_bytes(
+    py: Python<'_>,
+    scene_or_nx: &Bound<'_, PyAny>,
+    h_or_ny: &Bound<'_, PyAny>,
+    options: Option<&Bound<'_, PyDict>>,
+) -> PyResult<usize> {
+    if let Ok(nx) = scene_or_nx.extract::<usize>() {
+        if options.is_some_and(|o| !o.is_empty()) {
+            return Err(PyValueError::new_err(
+                "operator_bytes(nx, ny) takes no options (pass a scene and h)",
+            ));
+        }
+        let ny: usize = h_or_ny.extract()?;
+        return Ok(wedgecontact_solver::memory::operator_bytes(nx, ny));
+    }
+    let scene = scene_or_nx
+        .cast::<PyScene>()
+        .map_err(|_| PyValueError::new_err("operator_bytes takes (scene, h) or (nx, ny)"))?
+        .get()
+        .inner
+        .clone();
+    let h: f64 = h_or_ny.extract()?;
+    let opts = crate::options::from_kwargs(options)?;
+    run_cancellable(py, move |_| {
+        wedgecontact_solver::domain::grid_bytes(&scene, &opts, h)
+    })?
+    .map_err(|e| solver_err(py, e))
 }
 
 pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {

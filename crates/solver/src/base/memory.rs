@@ -1,45 +1,65 @@
-//! The memory budget of one solve and the byte estimate of an operator, in
-//! one leaf module (no imports from the crate) so that the grid, the
-//! operator, the kernel cache and the errors all read the same numbers.
+//! The memory budget of one solve and the bytes of an operator and its
+//! iteration, in one leaf module (no imports from the crate) so that the
+//! grid, the operator, the kernel cache and the errors all read the same
+//! numbers. Each count is of the vectors the code allocates (the names below
+//! are those of `operator/` and `method/`), checked against peak RSS in
+//! `tests/test_memory.py`.
 
 /// Memory one solve may use (bytes): its operator plus the kernel cache it
 /// fills ([`crate::operator::cache::KernelCache`] evicts to stay within it).
 pub const MEMORY_BUDGET: usize = 4 << 30;
 
-/// Bytes of an operator on `nx x ny` nodes, the largest case (a wedge with
-/// `K_*`): [`kstar_bytes`] and `O(nx ny)` for `C_R`, its spectrum and the
-/// buffers of a product (16 doubles a node, generously).
+/// Doubles per node the iteration holds at its peak besides the operator:
+/// the problem's `g`, the active-set state (`q`, `C q`, the direction `t`),
+/// one step's gap `u`, the preconditioned gradient and its input, `C t`, and
+/// inside a product the frequency-major spectra (real and imaginary parts),
+/// the products along x (`yr`, two) and the lines back along y; the warm
+/// start and the preconditioner's symbol and transpose.
+pub const WORK_DOUBLES: usize = 17;
+
+/// Bytes of the iteration's working set on `nx x ny` nodes ([`WORK_DOUBLES`]).
+pub fn working_bytes(nx: usize, ny: usize) -> usize {
+    8 * WORK_DOUBLES * nx * ny
+}
+
+/// Bytes of `C_R` on `nx x ny` nodes: its table, and its 2-D spectrum where
+/// the `K_*` part does not hold it (`spectrum`).
+pub fn cr_bytes(nx: usize, ny: usize, spectrum: bool) -> usize {
+    8 * nx * ny * if spectrum { 2 } else { 1 }
+}
+
+/// Bytes of a dense `K_*` part: `nx x nx` spectra per frequency along the
+/// edge, `nx^2 ny` doubles (the table, transformed in place), with its
+/// diagonal and row sums.
+pub fn dense_part_bytes(nx: usize, ny: usize) -> usize {
+    8 * (nx * nx * ny + nx + nx * ny)
+}
+
+/// Bytes of a factored `K_*` part with `n` Chebyshev radii: the Lagrange
+/// matrix (`nx n`), the values `D_m` and their spectra (`2 n^2 ny`), the
+/// diagonal and row sums.
+pub fn low_rank_part_bytes(nx: usize, ny: usize, n: usize) -> usize {
+    8 * (nx * n + 2 * n * n * ny + nx + nx * ny)
+}
+
+/// Bytes one grid of `nx x ny` nodes needs at least: `C_R` with its
+/// spectrum and the iteration's working set (a half-space; a wedge adds its
+/// `K_*` part, [`crate::operator::Operator::bytes_for`]).
 ///
 /// ```
-/// use wedgecontact_solver::memory::{kstar_bytes, operator_bytes, MEMORY_BUDGET};
-/// // Table 1's rectangle at h = 1/256: 257 x 513 nodes, about 0.27 GiB,
-/// // nearly all of it the K_* part.
-/// let b = operator_bytes(257, 513);
-/// assert!(b > 1 << 28 && b < 1 << 29 && b - kstar_bytes(257, 513) < 1 << 25);
-/// assert!(operator_bytes(1025, 2049) > MEMORY_BUDGET); // h = 1/1024
+/// use wedgecontact_solver::memory::{operator_bytes, MEMORY_BUDGET};
+/// // Table 1's rectangle at h = 1/1024: 1025 x 2049 nodes, about 0.3 GiB.
+/// let b = operator_bytes(1025, 2049);
+/// assert!(b > 1 << 28 && b < 1 << 29);
+/// assert!(operator_bytes(4097, 8193) > MEMORY_BUDGET); // h = 1/4096
 /// ```
 pub fn operator_bytes(nx: usize, ny: usize) -> usize {
     saturate(operator_bytes_f64(nx as f64, ny as f64))
 }
 
-/// Bytes of the `K_*` part on `nx x ny` nodes at most: a dense `nx x nx`
-/// block per frequency along the edge, `nx^2 ny` doubles (the table,
-/// transformed in place). Where the kernel's radial Chebyshev proxy applies
-/// the part is held factored, `O(n^2 ny)` with `n <= 64` Chebyshev radii
-/// (what a [`crate::operator::cache::KernelCache`] then counts); whether it applies is
-/// known only once `K_*` is evaluated (near the edge and on sharp wedges the
-/// kernel falls back to the dense table), so the budget keeps this bound.
-pub fn kstar_bytes(nx: usize, ny: usize) -> usize {
-    saturate(kstar_bytes_f64(nx as f64, ny as f64))
-}
-
-fn kstar_bytes_f64(nx: f64, ny: f64) -> f64 {
-    8.0 * (nx * nx * ny + 2.0 * nx * ny)
-}
-
 /// [`operator_bytes`] in f64, for sizes that may not fit a `usize`.
 pub(crate) fn operator_bytes_f64(nx: f64, ny: f64) -> f64 {
-    kstar_bytes_f64(nx, ny) + 8.0 * 16.0 * nx * ny
+    8.0 * (2 + WORK_DOUBLES) as f64 * nx * ny
 }
 
 /// `v` as a `usize`, saturating.

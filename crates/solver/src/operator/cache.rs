@@ -24,19 +24,21 @@ pub const DEFAULT_LIMIT: usize = 1 << 30;
 
 /// `(face, alpha, nu, tol)` bit patterns.
 type WedgeKey = (Face, u64, u64, u64);
-/// The wedge key with the radii and `dz` of the grid.
-type PartKey = (WedgeKey, Vec<u64>, Vec<u64>);
+/// The wedge key with the form (dense: `true`) and the radii and `dz` of the grid.
+type PartKey = (WedgeKey, bool, Vec<u64>, Vec<u64>);
 
 enum Entry {
     Wedge(WedgeKey, Arc<Wedge>),
-    Part(PartKey, Arc<KStarPart>),
+    /// `None`: the radial proxy does not hold on this grid (the dense form is
+    /// another entry).
+    Part(PartKey, Option<Arc<KStarPart>>),
 }
 
 impl Entry {
     fn bytes(&self) -> usize {
         match self {
             Entry::Wedge(_, w) => w.cache_bytes(),
-            Entry::Part(_, p) => p.bytes(),
+            Entry::Part(_, p) => p.as_ref().map_or(0, |p| p.bytes()),
         }
     }
 }
@@ -210,21 +212,23 @@ impl KernelCache {
         Ok(s.get_or_keep(pick, Entry::Wedge(key, w.clone()), cap, w))
     }
 
-    /// The `K_*` part of `wedge` on the grid of `radii` and `dz`, from the
-    /// cache or by `build`; kept when it fits beside an operator that needs
-    /// `room` further bytes within [`MEMORY_BUDGET`]. Before a build that
-    /// takes `peak` bytes, entries are evicted so that the two fit the budget.
+    /// The `K_*` part of `wedge` on the grid of `radii` and `dz` in the form
+    /// `dense` or factored, from the cache or by `build` (`None`: the factored
+    /// form does not hold here, which is kept too); kept when it fits beside
+    /// an operator that needs `room` further bytes within [`MEMORY_BUDGET`].
+    /// Before a build that takes `peak` bytes, entries are evicted so that
+    /// the two fit the budget.
     pub(crate) fn part(
         &self,
         wedge: &Wedge,
-        radii: &[f64],
-        dz: &[f64],
+        (dense, radii, dz): (bool, &[f64], &[f64]),
         (room, peak): (usize, usize),
-        build: impl FnOnce() -> Result<KStarPart>,
-    ) -> Result<Arc<KStarPart>> {
+        build: impl FnOnce() -> Result<Option<KStarPart>>,
+    ) -> Result<Option<Arc<KStarPart>>> {
         let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<u64>>();
         let key = (
             wedge_key(wedge.face(), wedge.alpha(), wedge.nu(), wedge.options().tol),
+            dense,
             bits(radii),
             bits(dz),
         );
@@ -239,7 +243,7 @@ impl KernelCache {
             }
             s.shrink_to(MEMORY_BUDGET, peak);
         }
-        let p = Arc::new(build()?);
+        let p = build()?.map(Arc::new);
         let mut s = self.lock();
         let cap = s.limit.min(MEMORY_BUDGET.saturating_sub(room));
         Ok(s.get_or_keep(pick, Entry::Part(key.clone(), p.clone()), cap, p))

@@ -34,6 +34,20 @@ pub fn rect_integral(x1: f64, x2: f64, y1: f64, y2: f64) -> f64 {
     f(x2, y2) - f(x1, y2) - f(x2, y1) + f(x1, y1)
 }
 
+/// `C_R` of a cell at offset `(a h, b h)` on `grid`, at `b * nx + a`: `h`
+/// times the unit cell's integral of `1/R`.
+fn cr_table(grid: &Grid) -> Vec<f64> {
+    let (nx, ny, h) = (grid.nx, grid.ny, grid.h);
+    let mut cr = vec![0.0; nx * ny];
+    for b in 0..ny {
+        for a in 0..nx {
+            let (x, y) = (a as f64, b as f64);
+            cr[b * nx + a] = h * rect_integral(x - 0.5, x + 0.5, y - 0.5, y + 0.5);
+        }
+    }
+    cr
+}
+
 /// The influence operator on one grid.
 #[derive(Debug, Clone)]
 pub struct Operator {
@@ -57,69 +71,157 @@ pub struct Operator {
 }
 
 impl Operator {
-    /// Bytes an operator on `grid` needs at most ([`memory::operator_bytes`]).
+    /// Bytes one grid needs at least, whatever the scene
+    /// ([`memory::operator_bytes`]: `C_R` and the iteration, a half-space).
     pub fn bytes_needed(grid: &Grid) -> usize {
         memory::operator_bytes(grid.nx, grid.ny)
     }
 
-    /// Bytes an operator for `scene` on `grid` needs at most while it is
-    /// built: [`memory::operator_bytes`] with the `K_*` table's transient
-    /// (`Wedge::grid_bytes`: the Bessel rows of the Psi line, which grow like
-    /// `1 / (lam + x_lo)` near the edge) in place of the table alone.
+    /// Bytes a solve of `scene` on `grid` needs at its peak: `C_R`, the
+    /// `K_*` part in the form it takes and the iteration's working set
+    /// ([`memory::working_bytes`]), or the build's peak where that is larger
+    /// (the kernel's transient, `Wedge::dense_bytes`: the Bessel rows of the
+    /// Psi line grow like `1 / (lam + x_lo)` near the edge). Where the
+    /// kernel's radial proxy may hold, the factored part is built (and kept
+    /// in `cache` for the operator) to know whether it does: its attempts
+    /// are small, the dense table it avoids is `8 nx^2 ny` bytes.
     pub fn bytes_for(
         scene: &Scene,
         grid: &Grid,
         kernel_tol: f64,
         cache: &KernelCache,
     ) -> Result<usize> {
-        Self::need(scene, grid, kernel_tol, cache, 0.0)
+        Self::need(scene, grid, kernel_tol, cache, None)
     }
 
-    /// [`Operator::bytes_for`] with the rectangle moved `shift` away from the edge.
+    /// The radii `lam + x_i + shift` and offsets `dz = m h` of `grid`.
+    fn radii(scene: &Scene, grid: &Grid, shift: f64) -> (Vec<f64>, Vec<f64>) {
+        let radii = grid.x.iter().map(|x| scene.lam + x + shift).collect();
+        let dz = (0..grid.ny).map(|m| m as f64 * grid.h).collect();
+        (radii, dz)
+    }
+
+    /// [`Operator::bytes_for`]; with the rectangle moved `shift` away from
+    /// the edge, the dense form's need, built nothing (near the edge the
+    /// proxy does not hold).
     fn need(
         scene: &Scene,
         grid: &Grid,
         kernel_tol: f64,
         cache: &KernelCache,
-        shift: f64,
+        shift: Option<f64>,
     ) -> Result<usize> {
         let (nx, ny) = (grid.nx, grid.ny);
-        let all = memory::operator_bytes(nx, ny);
+        let half = memory::cr_bytes(nx, ny, true) + memory::working_bytes(nx, ny);
         if scene.is_half_space() {
-            return Ok(all);
+            return Ok(half);
         }
         let wedge = cache.wedge(scene, kernel_tol)?;
         if wedge.is_zero() {
-            return Ok(all);
+            return Ok(half);
         }
-        let radii: Vec<f64> = grid.x.iter().map(|x| scene.lam + x + shift).collect();
-        let dz: Vec<f64> = (0..ny).map(|m| m as f64 * grid.h).collect();
-        let table = memory::kstar_bytes(nx, ny);
-        Ok((all - table).saturating_add(table.max(wedge.grid_bytes(&radii, &dz))))
+        let (radii, dz) = Self::radii(scene, grid, shift.unwrap_or(0.0));
+        if shift.is_none() {
+            if let Some(p) = Self::factored(&wedge, grid, (&radii, &dz), cache, Par::Rayon)? {
+                let attempts = wedge.proxy_bytes(&radii, &dz).unwrap_or(0);
+                return Ok(half + p.bytes().max(attempts));
+            }
+        }
+        Ok(Self::dense_need(&wedge, grid, (&radii, &dz)))
     }
 
-    /// Refuse, before anything is allocated, an operator whose build would
-    /// exceed [`memory::MEMORY_BUDGET`] ([`SolverError::NearEdge`], naming
-    /// `lam - eps` and the smallest one that fits at this `h`).
+    /// Bytes of the dense form on `grid`: `C_R` and the working set beside
+    /// the part, or the build's peak (the kernel's table and Bessel rows,
+    /// then the row sums and one `nx ny` slab per thread).
+    fn dense_need(
+        wedge: &wedgecontact_kernel::wedge::Wedge,
+        grid: &Grid,
+        (radii, dz): (&[f64], &[f64]),
+    ) -> usize {
+        let (nx, ny) = (grid.nx, grid.ny);
+        let slabs = 8 * nx * ny * (1 + rayon::current_num_threads());
+        let build = wedge
+            .dense_bytes(radii, dz)
+            .saturating_add(slabs)
+            .max(memory::dense_part_bytes(nx, ny) + memory::working_bytes(nx, ny));
+        build.saturating_add(memory::cr_bytes(nx, ny, false))
+    }
+
+    /// The factored `K_*` part on `grid` (from `cache`, or built and kept
+    /// there), `None` where the kernel's radial proxy is not tried, its
+    /// attempts do not fit the budget, or it does not hold.
+    fn factored(
+        wedge: &wedgecontact_kernel::wedge::Wedge,
+        grid: &Grid,
+        (radii, dz): (&[f64], &[f64]),
+        cache: &KernelCache,
+        par: Par,
+    ) -> Result<Option<Arc<KStarPart>>> {
+        let (nx, ny) = (grid.nx, grid.ny);
+        let Some(attempts) = wedge.proxy_bytes(radii, dz) else {
+            return Ok(None);
+        };
+        let room = memory::cr_bytes(nx, ny, true) + memory::working_bytes(nx, ny);
+        if room.saturating_add(attempts) > memory::MEMORY_BUDGET {
+            return Ok(None);
+        }
+        cache.part(wedge, (false, radii, dz), (room, attempts), || {
+            let Some(table) = wedge.k_star_grid_proxy(radii, dz, par)? else {
+                return Ok(None);
+            };
+            let fy = Fft::new(2 * ny - 2);
+            Ok(Some(KStarPart::low_rank(
+                table,
+                &cr_table(grid),
+                grid,
+                &fy,
+                par,
+            )))
+        })
+    }
+
+    /// Refuse, before anything is allocated, a solve whose peak would
+    /// exceed [`memory::MEMORY_BUDGET`]: [`SolverError::NearEdge`], naming
+    /// `lam - eps` and the smallest one at which the dense form fits at this
+    /// `h`, or [`SolverError::TooLarge`] where it fits at no distance from
+    /// the edge.
     pub fn check_fits(
         scene: &Scene,
         grid: &Grid,
         kernel_tol: f64,
         cache: &KernelCache,
     ) -> Result<()> {
-        let budget = memory::MEMORY_BUDGET;
-        let bytes = Self::need(scene, grid, kernel_tol, cache, 0.0)?;
-        if bytes <= budget {
+        let bytes = Self::need(scene, grid, kernel_tol, cache, None)?;
+        if bytes <= memory::MEMORY_BUDGET {
             return Ok(());
         }
+        Err(Self::refusal(scene, grid, kernel_tol, cache, bytes))
+    }
+
+    /// The error of a solve needing `bytes`, above the budget.
+    fn refusal(
+        scene: &Scene,
+        grid: &Grid,
+        kernel_tol: f64,
+        cache: &KernelCache,
+        bytes: usize,
+    ) -> SolverError {
+        let budget = memory::MEMORY_BUDGET;
         let nearest = scene.lam + grid.rect.x_lo;
         // The smallest shift of the rectangle away from the edge that fits
         // (the need falls as the nearest node moves out): doubling, then bisection.
         let fits =
-            |d: f64| Self::need(scene, grid, kernel_tol, cache, d).is_ok_and(|b| b <= budget);
+            |d: f64| Self::need(scene, grid, kernel_tol, cache, Some(d)).is_ok_and(|b| b <= budget);
         let mut hi = nearest.max(1e-12);
         while !fits(hi) && hi < 1e6 {
             hi *= 2.0;
+        }
+        if !fits(hi) {
+            return SolverError::TooLarge {
+                nodes: grid.len(),
+                bytes,
+                budget,
+            };
         }
         let mut lo = 0.0;
         for _ in 0..60 {
@@ -131,14 +233,14 @@ impl Operator {
             }
         }
         let gap = scene.lam - scene.eps;
-        Err(SolverError::NearEdge {
+        SolverError::NearEdge {
             gap,
             nearest,
             h: grid.h,
             bytes,
             budget,
             fits: gap + hi,
-        })
+        }
     }
 
     /// Assemble `C` for `scene` on `grid` with `K_*` at the kernel's default
@@ -156,7 +258,9 @@ impl Operator {
 
     /// As [`Operator::new`], with `K_*` to `kernel_tol` relative to
     /// `1/(r + x)`, the wedge and its `K_*` part taken from (and kept in) `cache`.
-    /// The grid's size was checked against the memory budget by [`Grid::on`].
+    /// The grid's size was checked against the memory budget by [`Grid::on`];
+    /// a dense `K_*` part beyond the budget is refused here, before its
+    /// table is allocated.
     pub fn with_kernel_tol(
         scene: &Scene,
         grid: &Grid,
@@ -164,22 +268,12 @@ impl Operator {
         kernel_tol: f64,
         cache: &KernelCache,
     ) -> Result<Operator> {
-        let (nx, ny, h) = (grid.nx, grid.ny, grid.h);
+        let (nx, ny) = (grid.nx, grid.ny);
         let t0 = Instant::now();
-        // 1/R on a cell at offset (a h, b h): h times the unit-cell integral.
-        let unit = |a: usize, b: usize| {
-            let (a, b) = (a as f64, b as f64);
-            h * rect_integral(a - 0.5, a + 0.5, b - 0.5, b + 0.5)
-        };
-        let mut cr = vec![0.0; nx * ny];
-        for b in 0..ny {
-            for a in 0..nx {
-                cr[b * nx + a] = unit(a, b);
-            }
-        }
+        let cr = cr_table(grid);
         let fy = Fft::new(2 * ny - 2);
         // Kernel time: the wedge and its K_* table (not their transform).
-        let (t1, mut transform) = (Instant::now(), 0.0);
+        let t1 = Instant::now();
         let kstar = if scene.is_half_space() {
             None
         } else {
@@ -187,20 +281,24 @@ impl Operator {
             if wedge.is_zero() {
                 None
             } else {
-                let radii: Vec<f64> = grid.x.iter().map(|x| scene.lam + x).collect();
-                let dz: Vec<f64> = (0..ny).map(|m| m as f64 * h).collect();
-                let room = memory::operator_bytes(nx, ny) - memory::kstar_bytes(nx, ny);
-                let peak = Self::need(scene, grid, kernel_tol, cache, 0.0)?;
-                Some(cache.part(&wedge, &radii, &dz, (room, peak), || {
-                    let table = wedge.k_star_grid_factored(&radii, &dz, par)?;
-                    let t = Instant::now();
-                    let part = KStarPart::new(table, &cr, grid, &fy, par);
-                    transform = t.elapsed().as_secs_f64();
-                    Ok(part)
-                })?)
+                let (radii, dz) = Self::radii(scene, grid, 0.0);
+                match Self::factored(&wedge, grid, (&radii, &dz), cache, par)? {
+                    Some(p) => Some(p),
+                    None => {
+                        let peak = Self::dense_need(&wedge, grid, (&radii, &dz));
+                        if peak > memory::MEMORY_BUDGET {
+                            return Err(Self::refusal(scene, grid, kernel_tol, cache, peak));
+                        }
+                        let room = memory::cr_bytes(nx, ny, false) + memory::working_bytes(nx, ny);
+                        cache.part(&wedge, (true, &radii, &dz), (room, peak), || {
+                            let table = wedge.k_star_grid_dense(&radii, &dz, par)?;
+                            Ok(Some(KStarPart::dense(table, &cr, grid, &fy, par)))
+                        })?
+                    }
+                }
             }
         };
-        let kernel_seconds = t1.elapsed().as_secs_f64() - transform;
+        let kernel_seconds = t1.elapsed().as_secs_f64();
         let mut op = Operator {
             grid: grid.clone(),
             cr,
@@ -676,13 +774,13 @@ mod tests {
 
     #[test]
     fn too_large_grids_are_refused() {
-        for h in [1.0 / 1024.0, 1.0 / 2048.0, 1e-12] {
+        for h in [1.0 / 4096.0, 1e-12] {
             assert!(matches!(
                 Grid::new(0.5, h),
                 Err(SolverError::TooLarge { budget, .. }) if budget == memory::MEMORY_BUDGET
             ));
         }
-        let fits = Grid::new(0.5, 1.0 / 512.0).unwrap();
+        let fits = Grid::new(0.5, 1.0 / 2048.0).unwrap();
         assert!(Operator::bytes_needed(&fits) <= memory::MEMORY_BUDGET);
     }
 }

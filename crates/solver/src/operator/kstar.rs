@@ -3,7 +3,7 @@
 use faer::linalg::matmul::matmul;
 use faer::{Accum, MatMut, MatRef};
 use rayon::prelude::*;
-use wedgecontact_kernel::wedge::{ChebyshevTable, KStarGrid, KStarTable};
+use wedgecontact_kernel::wedge::{ChebyshevTable, KStarTable};
 use wedgecontact_kernel::Par;
 
 use super::fft::{chunks_fft, dot2, Fft, Work};
@@ -59,15 +59,6 @@ impl KStarPart {
     /// True when the blocks hold `C_R` too (no 2-D FFT of `C_R` is needed).
     pub(super) fn holds_cr(&self) -> bool {
         matches!(self.blocks, Blocks::Dense(_))
-    }
-
-    /// The part for `grid` from the kernel's grid of `K_*` (on the grid's
-    /// radii and `dz = m h`; `cr` gives `C_R`).
-    pub(super) fn new(table: KStarGrid, cr: &[f64], grid: &Grid, fy: &Fft, par: Par) -> KStarPart {
-        match table {
-            KStarGrid::Dense(t) => Self::dense(t, cr, grid, fy, par),
-            KStarGrid::Chebyshev(c) => Self::low_rank(c, cr, grid, fy, par),
-        }
     }
 
     /// Transform `table` in place into the spectra of `C_R + h^2 K_*` along y.

@@ -29,6 +29,7 @@ use crate::base::error::{Result, SolverError};
 use crate::geometry::grid::{Grid, Rectangle};
 use crate::geometry::punch::Profile;
 use crate::model::scene::{Load, Scene};
+use crate::operator::Operator;
 use crate::report::solution::Solution;
 use crate::solving::equilibrium::GridSolution;
 use crate::solving::refine;
@@ -375,6 +376,44 @@ pub fn solve_from(
         }
         Domain::Auto => auto(scene, opts, start, levels),
     }
+}
+
+/// The first grid a solve of `scene` at fixed spacing `h` builds (its
+/// finest): on the paper's `S`, the given rectangle, or the automatic one
+/// (the bounding box of `S0`; under force control the paper's `S`).
+pub fn first_grid(scene: &Scene, opts: &SolveOptions, h: f64) -> Result<Grid> {
+    match opts.domain {
+        Domain::Fixed => Grid::new(scene.eps, h),
+        Domain::Given(rect) => Grid::on(&rect, h),
+        Domain::Auto => {
+            let a = Auto {
+                scene,
+                fallback: Rectangle::paper(scene.eps),
+            };
+            let start = match scene.load {
+                Load::Displacement { delta, gamma } => a.s0(delta, gamma),
+                Load::Force { .. } => a.fallback,
+            };
+            Grid::on(&a.snap(start, h), h)
+        }
+    }
+}
+
+/// Bytes a solve of `scene` at fixed spacing `h` needs on its finest grid
+/// ([`first_grid`]; [`Operator::bytes_for`]: `C_R`, the `K_*` part in its
+/// form and the iteration's working set), the `K_*` part built into
+/// `opts.cache` where the kernel's proxy may hold.
+///
+/// ```
+/// use wedgecontact_solver::{domain::grid_bytes, Domain, Face, Scene, SolveOptions};
+/// let opts = SolveOptions { domain: Domain::Fixed, ..Default::default() };
+/// let b = grid_bytes(&Scene::table1(Face::Clamped, 0.0), &opts, 1.0 / 64.0).unwrap();
+/// assert!(b > 65 * 129 * 8 * 19 && b < 8 << 20);
+/// ```
+pub fn grid_bytes(scene: &Scene, opts: &SolveOptions, h: f64) -> Result<usize> {
+    scene.validate()?;
+    let grid = first_grid(scene, opts, h)?;
+    Operator::bytes_for(scene, &grid, opts.kernel_tol(), &opts.cache)
 }
 
 fn given(
