@@ -40,13 +40,15 @@ def test_negative_limit_is_a_value_error():
 
 
 def test_operator_bytes_is_the_estimate_behind_the_budget():
-    # Table 1's rectangle |x| <= 1/2, |y| <= 1: (k + 1) x (2 k + 1) nodes at h = 1/k
-    ks = [2**i for i in range(3, 12)]
+    # Table 1's rectangle |x| <= 1/2, |y| <= 1: (k + 1) x (2 k + 1) nodes at h = 1/k;
+    # operator_bytes(nx, ny) is the least a grid needs (C_R and the iteration).
+    ks = [2**i for i in range(3, 13)]
     sizes = [wc.operator_bytes(k + 1, 2 * k + 1) for k in ks]
     assert all(a < b for a, b in zip(sizes, sizes[1:]))
-    assert sizes[ks.index(256)] <= wc.MEMORY_BUDGET  # h = 1/256 is solvable
+    assert sizes[ks.index(2048)] <= wc.MEMORY_BUDGET  # h = 1/2048 may be solvable
     # the first grid beyond the budget is refused before anything is built
     k = next(k for k, b in zip(ks, sizes) if b > wc.MEMORY_BUDGET)
+    assert k == 4096
     with pytest.raises(ValueError, match="memory budget"):
         wc.solve(wc.Scene(), h=1 / k)
     assert wc.MEMORY_BUDGET == 4 * 2**30

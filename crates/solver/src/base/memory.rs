@@ -14,8 +14,10 @@ pub const MEMORY_BUDGET: usize = 4 << 30;
 /// one step's gap `u`, the preconditioned gradient and its input, `C t`, and
 /// inside a product the frequency-major spectra (real and imaginary parts),
 /// the products along x (`yr`, two) and the lines back along y; the warm
-/// start and the preconditioner's symbol and transpose.
-pub const WORK_DOUBLES: usize = 17;
+/// start and the preconditioner's symbol. Counted from the code, and
+/// checked against peak RSS (`tests/test_memory.py`: within 2 % at `h =
+/// 1/512` and `1/1024` on Table 1's rectangle).
+pub const WORK_DOUBLES: usize = 16;
 
 /// Bytes of the iteration's working set on `nx x ny` nodes ([`WORK_DOUBLES`]).
 pub fn working_bytes(nx: usize, ny: usize) -> usize {

@@ -250,6 +250,28 @@ impl KernelCache {
     }
 }
 
+impl KernelCache {
+    /// Bytes of the part of `wedge` on the grid of `radii` and `dz` in the
+    /// form `dense` held now (0 when none is).
+    pub(crate) fn held(&self, wedge: &Wedge, (dense, radii, dz): (bool, &[f64], &[f64])) -> usize {
+        let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<u64>>();
+        let key = (
+            wedge_key(wedge.face(), wedge.alpha(), wedge.nu(), wedge.options().tol),
+            dense,
+            bits(radii),
+            bits(dz),
+        );
+        self.lock()
+            .entries
+            .iter()
+            .map(|e| match e {
+                Entry::Part(k, p) if *k == key => p.as_ref().map_or(0, |p| p.bytes()),
+                _ => 0,
+            })
+            .sum()
+    }
+}
+
 fn wedge_key(face: Face, alpha: f64, nu: f64, tol: f64) -> WedgeKey {
     (face, alpha.to_bits(), nu.to_bits(), tol.to_bits())
 }

@@ -94,6 +94,24 @@ impl Operator {
         Self::need(scene, grid, kernel_tol, cache, None)
     }
 
+    /// Bytes of the `K_*` part on `grid` held in `cache` (0 when none is).
+    pub fn cached_part_bytes(
+        scene: &Scene,
+        grid: &Grid,
+        kernel_tol: f64,
+        cache: &KernelCache,
+    ) -> Result<usize> {
+        if scene.is_half_space() {
+            return Ok(0);
+        }
+        let wedge = cache.wedge(scene, kernel_tol)?;
+        let (radii, dz) = Self::radii(scene, grid, 0.0);
+        Ok([false, true]
+            .into_iter()
+            .map(|dense| cache.held(&wedge, (dense, &radii, &dz)))
+            .sum())
+    }
+
     /// The radii `lam + x_i + shift` and offsets `dz = m h` of `grid`.
     fn radii(scene: &Scene, grid: &Grid, shift: f64) -> (Vec<f64>, Vec<f64>) {
         let radii = grid.x.iter().map(|x| scene.lam + x + shift).collect();
@@ -123,7 +141,8 @@ impl Operator {
         let (radii, dz) = Self::radii(scene, grid, shift.unwrap_or(0.0));
         if shift.is_none() {
             if let Some(p) = Self::factored(&wedge, grid, (&radii, &dz), cache, Par::Rayon)? {
-                let attempts = wedge.proxy_bytes(&radii, &dz).unwrap_or(0);
+                let n = p.degree().unwrap_or(usize::MAX);
+                let attempts = wedge.proxy_bytes_to(&radii, &dz, n).unwrap_or(0);
                 return Ok(half + p.bytes().max(attempts));
             }
         }

@@ -56,6 +56,14 @@ impl KStarPart {
         8 * (blocks + self.diag.len() + self.abs_sums.len())
     }
 
+    /// Number of Chebyshev radii of a factored part (`None`: dense).
+    pub(crate) fn degree(&self) -> Option<usize> {
+        match &self.blocks {
+            Blocks::Dense(_) => None,
+            Blocks::LowRank(l) => Some(l.n),
+        }
+    }
+
     /// True when the blocks hold `C_R` too (no 2-D FFT of `C_R` is needed).
     pub(super) fn holds_cr(&self) -> bool {
         matches!(self.blocks, Blocks::Dense(_))
@@ -154,7 +162,8 @@ impl KStarPart {
             })
             .collect();
         // Line i: e[q][m] = sum_p L[i][p] D_m[p][q], then the block row
-        // K[k][m] = sum_q L[k][q] e[q][m] and its sums over k.
+        // K[m][k] = sum_q e[q][m] L[k][q] (offset-major, so that the sums over
+        // k run over contiguous rows of K and of C_R).
         let lmat = MatRef::from_row_major_slice(lag, nx, n);
         let line = |(e, row): &mut (Vec<f64>, Vec<f64>), i: usize, sums: &mut [f64]| {
             matmul(
@@ -166,17 +175,16 @@ impl KStarPart {
                 faer::Par::Seq,
             );
             matmul(
-                MatMut::from_row_major_slice_mut(row, nx, ny),
+                MatMut::from_row_major_slice_mut(row, ny, nx),
                 Accum::Replace,
-                lmat,
-                MatRef::from_row_major_slice(e, n, ny),
+                MatRef::from_column_major_slice(e, ny, n),
+                lmat.transpose(),
                 1.0,
                 faer::Par::Seq,
             );
-            for k in 0..nx {
-                for m in 0..ny {
-                    sums[m] += (cr[m * nx + i.abs_diff(k)] + h2 * row[k * ny + m]).abs();
-                }
+            for (m, sum) in sums.iter_mut().enumerate() {
+                let (c, k) = (&cr[m * nx..(m + 1) * nx], &row[m * nx..(m + 1) * nx]);
+                *sum = abs_row(c, k, i, h2);
             }
         };
         let mut abs_sums = vec![0.0; nx * ny];
@@ -264,6 +272,19 @@ impl KStarPart {
             }
         }
     }
+}
+
+/// `sum_k |C_R(|i - k|, m) + h2 K[m][k]|` from the row `c` of `C_R` at
+/// offset `m` and `k` of `K`: `k < i` reads `c` backwards from `i`, `k >= i`
+/// forwards from 0 (both contiguous).
+fn abs_row(c: &[f64], k: &[f64], i: usize, h2: f64) -> f64 {
+    let below: f64 = k[..i]
+        .iter()
+        .zip(c[1..=i].iter().rev())
+        .map(|(k, c)| (c + h2 * k).abs())
+        .sum();
+    let above: f64 = k[i..].iter().zip(c).map(|(k, c)| (c + h2 * k).abs()).sum();
+    below + above
 }
 
 impl LowRank {

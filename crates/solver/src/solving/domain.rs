@@ -399,21 +399,32 @@ pub fn first_grid(scene: &Scene, opts: &SolveOptions, h: f64) -> Result<Grid> {
     }
 }
 
-/// Bytes a solve of `scene` at fixed spacing `h` needs on its finest grid
-/// ([`first_grid`]; [`Operator::bytes_for`]: `C_R`, the `K_*` part in its
-/// form and the iteration's working set), the `K_*` part built into
-/// `opts.cache` where the kernel's proxy may hold.
+/// Bytes a solve of `scene` at fixed spacing `h` needs at its peak, on its
+/// finest grid: there [`Operator::bytes_for`] (`C_R`, the `K_*` part in its
+/// form and the iteration's working set), beside what the coarser grids of
+/// the error estimate left (their `K_*` parts, kept in `opts.cache`, and
+/// their pressures, two vectors each). The `K_*` parts are built into
+/// `opts.cache` where the kernel's proxy may hold (as the solve would).
 ///
 /// ```
 /// use wedgecontact_solver::{domain::grid_bytes, Domain, Face, Scene, SolveOptions};
 /// let opts = SolveOptions { domain: Domain::Fixed, ..Default::default() };
 /// let b = grid_bytes(&Scene::table1(Face::Clamped, 0.0), &opts, 1.0 / 64.0).unwrap();
-/// assert!(b > 65 * 129 * 8 * 19 && b < 8 << 20);
+/// assert!(b > 65 * 129 * 8 * 18 && b < 16 << 20);
 /// ```
 pub fn grid_bytes(scene: &Scene, opts: &SolveOptions, h: f64) -> Result<usize> {
     scene.validate()?;
-    let grid = first_grid(scene, opts, h)?;
-    Operator::bytes_for(scene, &grid, opts.kernel_tol(), &opts.cache)
+    let grid_for = |h: f64| first_grid(scene, opts, h);
+    let tol = opts.kernel_tol();
+    let mut held = 0usize;
+    let mut peak = 0usize;
+    for hl in refine::fixed_levels(scene.eps, h, &grid_for)? {
+        let grid = grid_for(hl)?;
+        let need = Operator::bytes_for(scene, &grid, tol, &opts.cache)?;
+        peak = peak.max(held.saturating_add(need));
+        held += Operator::cached_part_bytes(scene, &grid, tol, &opts.cache)? + 16 * grid.len();
+    }
+    Ok(peak)
 }
 
 fn given(

@@ -304,7 +304,11 @@ pub fn coarsest_h(eps: f64) -> Result<f64> {
 /// estimate, then `h`. A coarser grid must be valid and no coarser than the
 /// first grid of the refinement ([`coarsest_h`], 1/8 for `eps = 1/2`): coarser
 /// ones are far from the asymptotic range and would only inflate the estimate.
-fn fixed_levels(eps: f64, h: f64, grid_for: &dyn Fn(f64) -> Result<Grid>) -> Result<Vec<f64>> {
+pub(crate) fn fixed_levels(
+    eps: f64,
+    h: f64,
+    grid_for: &dyn Fn(f64) -> Result<Grid>,
+) -> Result<Vec<f64>> {
     grid_for(h)?;
     let coarsest = coarsest_h(eps).unwrap_or(h);
     let mut hs = vec![h];

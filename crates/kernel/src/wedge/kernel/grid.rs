@@ -62,6 +62,16 @@ impl Wedge {
     }
 
     fn proxy_need(&self, radii: &[f64], dz: &[f64]) -> Option<f64> {
+        self.proxy_need_to(radii, dz, usize::MAX)
+    }
+
+    /// [`Wedge::proxy_bytes`] of the attempts up to degree `n` (those made
+    /// when the proxy held at degree `n`).
+    pub fn proxy_bytes_to(&self, radii: &[f64], dz: &[f64], n: usize) -> Option<usize> {
+        self.proxy_need_to(radii, dz, n).map(reach::saturate)
+    }
+
+    fn proxy_need_to(&self, radii: &[f64], dz: &[f64], upto: usize) -> Option<f64> {
         let (nr, m) = (radii.len(), dz.len());
         if matches!(self.route, Route::Zero) || nr <= proxy::MIN_RADII || m == 0 {
             return None;
@@ -72,7 +82,12 @@ impl Wedge {
             // values at the nodes, the Lagrange basis
             8.0 * (n * n * m + nr * n) as f64 + self.psi_need(n, m, 2.0 * node, dz_max, true)
         };
-        Some(proxy::degrees(nr).map(attempt).fold(0.0, f64::max))
+        Some(
+            proxy::degrees(nr)
+                .filter(|&n| n <= upto)
+                .map(attempt)
+                .fold(0.0, f64::max),
+        )
     }
 
     /// Bytes the Psi line takes on `nr` radii and `m` points or offsets for
