@@ -23,6 +23,20 @@ measuring.
 ``lam - eps = 0.5, 0.1, 0.01`` (``lam = 1, 0.6, 0.51``) at ``h = 1/k``: wall
 time, its ratio to ``lam = 1``, kernel and iteration seconds, peak RSS.
 
+``large``: the bare clamped Table 1 scene on the paper's rectangle
+(``domain="fixed"``) at ``h = 1/16 ... 1/max-k`` (1/2048: 8.4 million
+nodes), each run in a fresh child process (medians of ``--repeat`` runs up
+to ``h = 1/512``, of ``min(repeat, 2)`` at 1/1024 and one at 1/2048), and the
+coated (``A = 0.3``) clamped and the bare free scenes at ``h = 1/1024``. Each
+child reports its wall time, the solver's timings, iterations, ``P``, the
+error estimate and its peak memory (``VmHWM`` minus ``VmRSS`` before the
+solve: ``ru_maxrss`` would hold the parent's RSS at the fork). The load
+average is recorded before and after each run. Tamaas runs in the same
+process series on the half-space at the sizes it takes, when installed.
+Writes ``OUT/scale_large.json``, ``OUT/scale_large.md`` and
+``OUT/scale_chart.png`` (time and memory against N with an ``N log N``
+line); ``--from-json`` re-renders.
+
 ``threads``: ``wedgecontact.table1()`` (tol 1e-4) in child processes with
 ``RAYON_NUM_THREADS=1`` and ``=2``, alternating, ``--repeat`` runs each;
 prints the median wall times, their ratio, and whether every number of the
@@ -74,6 +88,55 @@ sol = wc.solve(wc.Scene(), h=1 / 32)
 digest = hashlib.sha256(sol.pressure.tobytes()).hexdigest()
 nums = [[r["problem"], r["compliance"], r["h"], r["force"], r["q"]] for r in rows]
 print(json.dumps({"wall": wall, "cpu": cpu, "rows": repr(nums), "pressure_sha256": digest}))
+"""
+
+
+CHILD_LARGE = """
+import json, sys, time
+import wedgecontact as wc
+face, k, a = sys.argv[1], int(sys.argv[2]), float(sys.argv[3])
+def status(key):
+    with open("/proc/self/status") as f:
+        return next(int(ln.split()[1]) for ln in f if ln.startswith(key + ":"))
+scene = wc.Scene(face=face, compliance=a)
+base = status("VmRSS")
+t0 = time.perf_counter()
+sol = wc.solve(scene, h=1 / k, domain="fixed")
+wall = time.perf_counter() - t0
+print(json.dumps({"wall": wall, "nodes": int(sol.x.size * sol.y.size),
+    "grid": [int(sol.x.size), int(sol.y.size)], "timings": dict(sol.timings),
+    "iterations": int(sol.iterations), "force": sol.force,
+    "error_estimate": sol.error_estimate, "levels": [list(v) for v in sol.levels],
+    "peak_mib": (status("VmHWM") - base) / 1024.0,
+    "predicted_mib": wc.operator_bytes(scene, 1 / k, domain="fixed") / 2**20}))
+"""
+
+CHILD_TAMAAS = """
+import json, math, sys, time
+import numpy as np
+import tamaas as tm
+k = int(sys.argv[1])
+def status(key):
+    with open("/proc/self/status") as f:
+        return next(int(ln.split()[1]) for ln in f if ln.startswith(key + ":"))
+tm.set_log_level(tm.LogLevel.error)
+h = 1.0 / k
+nx, ny = k + 1, 2 * k + 1
+base = status("VmRSS")
+t0 = time.perf_counter()
+model = tm.ModelFactory.createModel(tm.model_type.basic_2d, [nx * h, ny * h], [nx, ny])
+model.E, model.nu = 1.0 / math.pi, 0.0
+tm.ModelFactory.registerNonPeriodic(model, "dcfft")
+x = -0.5 + h * np.arange(nx)
+y = -1.0 + h * np.arange(ny)
+X, Y = np.meshgrid(x, y, indexing="ij")
+surf = np.ascontiguousarray(-0.3 * (X**2 + Y**2))
+solver = tm.PolonskyKeerRey(model, surf, 1e-10)
+solver.setIntegralOperator("dcfft")
+solver.max_iter = 20000
+solver.solve(4.0 / (3.0 * math.pi) * math.sqrt(1.0 / 0.6) * 0.05**1.5 / (nx * h * ny * h))
+print(json.dumps({"wall": time.perf_counter() - t0, "nodes": nx * ny,
+    "peak_mib": (status("VmHWM") - base) / 1024.0}))
 """
 
 
@@ -224,6 +287,143 @@ def edge(h: float) -> None:
         )
 
 
+def large(max_k: int, repeat: int, out: str) -> None:
+    """The bare clamped scene on the paper's rectangle up to h = 1/max_k, fresh processes."""
+    ks = [k for k in (16, 32, 64, 128, 256, 512, 1024, 2048) if k <= max_k]
+    rows: List[Dict[str, Any]] = []
+
+    def run(face: str, k: int, a: float, n: int) -> Dict[str, Any]:
+        runs = []
+        for _ in range(n):
+            load0 = os.getloadavg()[0]
+            r = child(CHILD_LARGE, [face, str(k), repr(a)])
+            r["load"] = [load0, os.getloadavg()[0]]
+            runs.append(r)
+            print(
+                f"{face:8} A={a} h=1/{k:<5} N={r['nodes']:8d} wall {r['wall']:8.2f} s "
+                f"(kernel+assembly {r['timings']['kernel'] + r['timings']['assembly']:.2f}, "
+                f"iteration {r['timings']['iteration']:.2f}; {r['iterations']} it) "
+                f"peak {r['peak_mib']:.0f} MiB (predicted {r['predicted_mib']:.0f}) "
+                f"P {r['force']:.10g} load {r['load'][0]:.1f}-{r['load'][1]:.1f}",
+                file=sys.stderr,
+            )
+        best = sorted(runs, key=lambda r: r["wall"])[len(runs) // 2]
+        return dict(
+            best,
+            face=face,
+            compliance=a,
+            k=k,
+            walls=[r["wall"] for r in runs],
+            wall=statistics.median(r["wall"] for r in runs),
+            peak_mib=statistics.median(r["peak_mib"] for r in runs),
+        )
+
+    for k in ks:
+        n = repeat if k <= 512 else (min(repeat, 2) if k <= 1024 else 1)
+        rows.append(run("clamped", k, 0.0, n))
+    extra = [run("clamped", 1024, 0.3, 1), run("free", 1024, 0.0, 1)] if max_k >= 1024 else []
+    tamaas: Dict[str, Any] = {"installed": False, "rows": []}
+    try:
+        import tamaas
+
+        tamaas["installed"] = True
+        for k in ks:
+            tamaas["rows"].append(dict(child(CHILD_TAMAAS, [str(k)]), k=k))
+    except ImportError as exc:
+        tamaas["reason"] = str(exc)
+    data = {
+        "max_k": max_k,
+        "repeat": repeat,
+        "cpus": os.cpu_count(),
+        "rows": rows,
+        "extra": extra,
+        "tamaas": tamaas,
+    }
+    os.makedirs(out, exist_ok=True)
+    with open(os.path.join(out, "scale_large.json"), "w") as f:
+        json.dump(data, f, indent=1)
+    render_large(data, out)
+
+
+def render_large(d: Dict[str, Any], out: str) -> None:
+    """Write ``OUT/scale_large.md`` and ``OUT/scale_chart.png`` from the rows."""
+    rows = d["rows"]
+    ref = {r["k"]: r for r in rows}
+    lines = [
+        "# Millions of nodes: the bare clamped Table 1 scene on the paper's rectangle",
+        "",
+        f"Written by `python3 scripts/bench_scale.py large --max-k {d['max_k']} "
+        f"--repeat {d['repeat']}`: `solve(Scene(face=..., compliance=A), h=h, "
+        'domain="fixed")`, each run a fresh process; the wall time includes the `2 h` '
+        "and `4 h` grids of the error estimate; peak memory is the process's `VmHWM` "
+        "minus its RSS before the solve; `predicted` is `wc.operator_bytes(scene, h, "
+        'domain="fixed")`. Medians over the runs listed; load average before and after '
+        f"each run on a shared {d['cpus']}-core machine.",
+        "",
+        "| face | A | h | nodes N | wall [s] (runs) | kernel + assembly [s] | iteration [s] "
+        "| iterations | peak [MiB] | predicted [MiB] | P | error estimate | load |",
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|",
+    ]
+    for r in rows + d["extra"]:
+        t = r["timings"]
+        walls = ", ".join(f"{w:.3g}" for w in r["walls"])
+        lines.append(
+            f"| {r['face']} | {r['compliance']} | 1/{r['k']} | {r['nodes']} | {r['wall']:.3g} "
+            f"({walls}) | {t['kernel'] + t['assembly']:.3g} | {t['iteration']:.3g} "
+            f"| {r['iterations']} | {r['peak_mib']:.0f} | {r['predicted_mib']:.0f} "
+            f"| {r['force']:.10g} | {r['error_estimate']:.2g} "
+            f"| {r['load'][0]:.1f}-{r['load'][1]:.1f} |"
+        )
+    lines.append("")
+    if 512 in ref:
+        p512 = ref[512]["force"]
+        for k in (1024, 2048):
+            if k in ref:
+                r = ref[k]
+                lines.append(
+                    f"- h = 1/{k}: |P - P(1/512)| / P = {abs(r['force'] - p512) / p512:.2g}, "
+                    f"error estimate at 1/512 {ref[512]['error_estimate']:.2g}."
+                )
+    tm = d["tamaas"]
+    if not tm["installed"]:
+        lines.append(f"- Tamaas: not installed on this machine ({tm.get('reason', '')}); skipped.")
+    lines.append("")
+    with open(os.path.join(out, "scale_large.md"), "w") as f:
+        f.write("\n".join(lines))
+    print("\n".join(lines))
+    try:
+        import matplotlib
+
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError:
+        return
+    fig, ax = plt.subplots(1, 2, figsize=(11, 4.4))
+    n = np.array([r["nodes"] for r in rows], dtype=float)
+    wall = np.array([r["wall"] for r in rows])
+    it = np.array([max(r["timings"]["iteration"], 1e-6) for r in rows])
+    mem = np.array([max(r["peak_mib"], 0.1) for r in rows])
+    ax[0].loglog(n, wall, "o-", label="bare clamped: wall (3 grids)")
+    ax[0].loglog(n, it, "s--", label="iteration")
+    nlogn = n * np.log(n)
+    ax[0].loglog(n, wall[-1] * nlogn / nlogn[-1], "k:", label="N log N (through the last point)")
+    ax[1].loglog(n, mem, "o-", label="peak memory (measured)")
+    ax[1].loglog(n, [r["predicted_mib"] for r in rows], "x--", label="wc.operator_bytes")
+    ax[1].loglog(n, mem[-1] * n / n[-1], "k:", label="N (through the last point)")
+    if tm["installed"] and tm["rows"]:
+        tn = [r["nodes"] for r in tm["rows"]]
+        ax[0].loglog(tn, [r["wall"] for r in tm["rows"]], "^-", label="Tamaas (half-space)")
+        ax[1].loglog(tn, [r["peak_mib"] for r in tm["rows"]], "^-", label="Tamaas (half-space)")
+    for a, yl in zip(ax, ("seconds", "MiB")):
+        a.set_xlabel("grid nodes N")
+        a.set_ylabel(yl)
+        a.grid(alpha=0.3)
+        a.legend(fontsize=7)
+    ax[0].set_title("bare clamped Table 1 scene, fixed h, fresh process", fontsize=9)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "scale_chart.png"), dpi=110)
+
+
 def threads(repeat: int) -> None:
     runs: Dict[str, List[Dict[str, Any]]] = {"1": [], "2": []}
     for _ in range(repeat):
@@ -265,6 +465,11 @@ def main() -> None:
     s.add_argument("--from-json", help="re-render OUT from a scale.json instead of measuring")
     e = sub.add_parser("edge")
     e.add_argument("--k", type=int, default=16, help="grid 1/h")
+    g = sub.add_parser("large")
+    g.add_argument("--max-k", type=int, default=2048, help="finest grid 1/h (16..2048)")
+    g.add_argument("--repeat", type=int, default=3)
+    g.add_argument("--out", default=os.path.join("docs", "study"))
+    g.add_argument("--from-json", help="re-render OUT from a scale_large.json")
     t = sub.add_parser("threads")
     t.add_argument("--repeat", type=int, default=3)
     args = ap.parse_args()
@@ -275,6 +480,12 @@ def main() -> None:
             render(d["series"], d["baseline_rss_mib"], d.get("max_k", args.max_k), args.out)
         else:
             scale(args.max_k, args.out)
+    elif args.cmd == "large":
+        if args.from_json:
+            with open(args.from_json) as f:
+                render_large(json.load(f), args.out)
+        else:
+            large(args.max_k, args.repeat, args.out)
     elif args.cmd == "edge":
         edge(1.0 / args.k)
     else:

@@ -10,6 +10,7 @@ that a script writes:
 - ``docs/study/summary.json``   ``python -m wedgecontact.study --out docs/study``
 - ``docs/study/scale.json``     ``python3 scripts/bench_scale.py scale --max-k 256``
 - ``docs/study/table1.json``    ``wedgecontact table1 --json > docs/study/table1.json``
+- ``docs/study/scale_large.json`` ``python3 scripts/bench_scale.py large --max-k 2048``
 
 ``python3 scripts/docs_figures.py`` prints every figure; ``--update-readme`` rewrites
 the README's marked values from the files (run it after regenerating one).
@@ -106,6 +107,29 @@ def _scale() -> Dict[str, str]:
     return out
 
 
+def _scale_large() -> Dict[str, str]:
+    d = _load("scale_large.json")
+    out: Dict[str, str] = {}
+    by_k = {r["k"]: r for r in d["rows"]}
+    p512 = by_k[512]["force"] if 512 in by_k else math.nan
+    for r in d["rows"]:
+        k = r["k"]
+        out[f"large_{k}_nodes"] = f"{r['nodes']:,}".replace(",", " ")
+        out[f"large_{k}_s"] = g3(r["wall"])
+        out[f"large_{k}_mib"] = f"{r['peak_mib']:.0f}"
+        out[f"large_{k}_predicted_mib"] = f"{r['predicted_mib']:.0f}"
+        out[f"large_{k}_iterations"] = str(r["iterations"])
+        out[f"large_{k}_load"] = f"{r['load'][0]:.1f}-{r['load'][1]:.1f}"
+        out[f"large_{k}_dp_512"] = f"{abs(r['force'] - p512) / p512:.1g}"
+    for r in d["extra"]:
+        name = f"large_{r['face']}_{r['compliance']:g}".replace(".", "")
+        out[f"{name}_s"] = g3(r["wall"])
+        out[f"{name}_mib"] = f"{r['peak_mib']:.0f}"
+        out[f"{name}_iterations"] = str(r["iterations"])
+    out["large_tamaas"] = "ran" if d["tamaas"]["installed"] else "not installed (skipped)"
+    return out
+
+
 def _dp(row: Dict[str, Any]) -> float:
     """Relative difference of our P from the paper's."""
     return float(row["force"] / row["paper_force"] - 1.0)
@@ -144,7 +168,14 @@ def _sources() -> Dict[str, str]:
     return {"bad_input_cases": str(cases), "bessel_reference_target": m[1]}
 
 
-SOURCES: List[Callable[[], Dict[str, str]]] = [_honesty, _summary, _scale, _table1, _sources]
+SOURCES: List[Callable[[], Dict[str, str]]] = [
+    _honesty,
+    _summary,
+    _scale,
+    _scale_large,
+    _table1,
+    _sources,
+]
 
 
 def figures() -> Dict[str, str]:

@@ -52,7 +52,10 @@ MEMORY_BUDGET: int = _core.MEMORY_BUDGET
 #: The process's cache of wedges and K_* tables, shared by every solve:
 #: ``kernel_cache.clear()``, ``kernel_cache.limit = bytes``, ``kernel_cache.nbytes``.
 kernel_cache: _core.KernelCache = _core.kernel_cache
-#: The operator's memory estimate on ``nx x ny`` nodes (bytes).
+#: ``operator_bytes(scene, h, **options)``: bytes a solve of ``scene`` at fixed
+#: ``h`` needs at its peak (its K_* part in the form it takes, built into
+#: ``kernel_cache``, and the iteration's working set); ``operator_bytes(nx, ny)``:
+#: the least a grid of ``nx x ny`` nodes needs.
 operator_bytes = _core.operator_bytes
 
 __all__ = [

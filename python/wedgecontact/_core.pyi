@@ -17,8 +17,12 @@ ALPHA_MIN: float
 FREE_ALPHA_MIN: float
 MEMORY_BUDGET: int  # bytes one solve may use: operator plus kernel cache
 
-def operator_bytes(nx: int, ny: int) -> int:
-    """The operator's memory estimate on nx x ny nodes (bytes)."""
+def operator_bytes(
+    scene_or_nx: Union[int, "Scene"], h_or_ny: Union[int, float], **options: Any
+) -> int:
+    """Bytes a solve of ``scene`` at fixed ``h`` needs at its peak (``options``
+    as for ``solve``: ``domain``, ``tol``, ``kernel_tol``), or with
+    ``(nx, ny)`` the least a grid of nx x ny nodes needs (bytes)."""
 
 @final
 class KernelCache:
