@@ -11,6 +11,8 @@ that a script writes:
 - ``docs/study/scale.json``     ``python3 scripts/bench_scale.py scale --max-k 256``
 - ``docs/study/table1.json``    ``wedgecontact table1 --json > docs/study/table1.json``
 - ``docs/study/scale_large.json`` ``python3 scripts/bench_scale.py large --max-k 2048``
+- ``docs/study/bessel_batch.json`` ``python3 scripts/bench_bessel.py --json docs/study/bessel_batch.json``
+- ``docs/study/friction.json``  ``python -m wedgecontact.study.friction_sections --out docs/study``
 
 ``python3 scripts/docs_figures.py`` prints every figure; ``--update-readme`` rewrites
 the README's marked values from the files (run it after regenerating one).
@@ -94,6 +96,22 @@ def _summary() -> Dict[str, str]:
     }
 
 
+def _bessel_batch() -> Dict[str, str]:
+    s = _load("bessel_batch.json")
+    b = s["batch"]
+    rows = {r["method"]: r for r in s["rows"]}
+    flint = next(r for m, r in rows.items() if m.startswith("python-flint"))
+    return {
+        "bessel_batch_points": f"{b['points']:,}".replace(",", " "),
+        "bessel_batch_us": g3(b["seconds_per_value"] * 1e6),
+        "bessel_batch_flint_us": g3(flint["seconds_per_value"] * 1e6),
+        "bessel_batch_flint_ratio": f"{b['flint_ratio']:.0f}",
+        "bessel_batch_best_us": g3(b["best_seconds_per_value"] * 1e6),
+        "bessel_batch_flint_ratio_best": f"{b['flint_ratio_best']:.0f}",
+        "bessel_batch_load": f"{s['load_before'][0]:.1f}-{s['load_after'][0]:.1f}",
+    }
+
+
 def _scale() -> Dict[str, str]:
     s = _load("scale.json")
     out: Dict[str, str] = {}
@@ -146,6 +164,32 @@ def _table1() -> Dict[str, str]:
     }
 
 
+def _friction() -> Dict[str, str]:
+    """P and the centre shift at mu = 0.6 against mu = 0, bare and coated, near the edge."""
+    rows = _load("friction.json")["rows"]
+
+    def pick(lam: Any, a: float, motion: str, mu: float) -> Dict[str, Any]:
+        return next(
+            r
+            for r in rows
+            if r["lam"] == lam and r["compliance"] == a and r["motion"] == motion and r["mu"] == mu
+        )
+
+    out: Dict[str, str] = {}
+    for a, tag in ((0.0, "bare"), (0.3, "coated")):
+        for motion in ("away", "toward"):
+            p0, p6 = pick(1.0, a, motion, 0.0), pick(1.0, a, motion, 0.6)
+            out[f"friction_{tag}_{motion}_dp_percent"] = (
+                f"{100 * (p6['force'] / p0['force'] - 1):+.1f}"
+            )
+            out[f"friction_{tag}_{motion}_shift"] = g2(p6["center_shift"] - p0["center_shift"])
+        h0, h6 = pick("inf", a, "away", 0.0), pick("inf", a, "away", 0.6)
+        out[f"friction_{tag}_half_space_dp_percent"] = (
+            f"{100 * (h6['force'] / h0['force'] - 1):+.2f}"
+        )
+    return out
+
+
 def _sources() -> Dict[str, str]:
     """Counts and gates read from committed test sources."""
     import ast
@@ -171,9 +215,11 @@ def _sources() -> Dict[str, str]:
 SOURCES: List[Callable[[], Dict[str, str]]] = [
     _honesty,
     _summary,
+    _bessel_batch,
     _scale,
     _scale_large,
     _table1,
+    _friction,
     _sources,
 ]
 

@@ -16,15 +16,18 @@ __all__ = ["add_solve_parser", "add_solve_options", "load_scene"]
 # Keys that only a scene in physical units has (Rust's serde keys): they select PhysicalScene.
 _PHYSICAL_KEYS = sorted(set(_core.PhysicalScene.fields) - set(_core.Scene.fields))
 _KEYS_TEXT = ", ".join(_PHYSICAL_KEYS)
+# Options that replace a scene file's key of the same name (both scene forms have them).
+_OVERRIDES = ("--friction", "--motion")
 
 
 class SceneFileError(ValueError):
     """The scene file cannot be read or is invalid (exit code 2)."""
 
 
-def load_scene(path: str) -> Any:
+def load_scene(path: str, overrides: dict | None = None) -> Any:
     """A :class:`Scene` or :class:`PhysicalScene` from a JSON file: physical
-    when it has any key that only ``PhysicalScene`` has (G, R1, R2, a, A, b, c, P, H)."""
+    when it has any key that only ``PhysicalScene`` has (G, R1, R2, a, A, b, c, P, H).
+    ``overrides`` (keys of the serde form, e.g. ``friction``) replace the file's values."""
     from ._physical import PhysicalScene
     from ._solver import Scene
 
@@ -39,6 +42,9 @@ def load_scene(path: str) -> Any:
         raise SceneFileError(f"{path}: not JSON: {exc}") from None
     if not isinstance(d, dict):
         raise SceneFileError(f"{path}: expected a JSON object of scene parameters")
+    if overrides:
+        d.update(overrides)
+        text = json.dumps(d)
     try:
         if set(_PHYSICAL_KEYS) & set(d):
             return PhysicalScene.from_dict(d)
@@ -55,7 +61,10 @@ def _solve(args: argparse.Namespace) -> int:
     from ._solver import solve
 
     try:
-        scene = load_scene(args.scene)
+        overrides = {
+            flag[2:]: v for flag in _OVERRIDES if (v := getattr(args, flag[2:])) is not None
+        }
+        scene = load_scene(args.scene, overrides)
     except SceneFileError as exc:
         print(f"wedgecontact: error: {exc}", file=sys.stderr)
         return 2
@@ -91,6 +100,12 @@ def _solve(args: argparse.Namespace) -> int:
             f"contact size   {_g(d.contact_size[0])} x {_g(d.contact_size[1])} (semi-axes along x, y)"
         )
         print(f"indentation    delta = {_g(d.delta)}, gamma = {_g(d.gamma)}")
+    if d.tangential_force > 0:
+        unit = " N" if physical else ""
+        print(
+            f"friction       mu = {_g(scene.friction)} ({scene.motion}), "
+            f"tangential force = {_g(sol.tangential_force)}{unit}"
+        )
     print(f"method         {d.method}, {d.iterations} iterations, h = {d.h:g}")
     force_control = scene.force_control
     print(
@@ -109,12 +124,16 @@ def _solve(args: argparse.Namespace) -> int:
     return 0
 
 
-def add_solve_options(p: argparse.ArgumentParser) -> None:
-    """``--tol``, ``--h``, ``--method``, ``--domain``: choices and defaults from Rust."""
-    d = _core.SolveOptions()
-    p.add_argument(
-        "--tol", type=float, default=d.tol, help=f"target relative error of P (default {d.tol:g})"
-    )
+def add_solve_options(
+    p: argparse.ArgumentParser,
+    d: Any = None,
+    tol_help: str = "target relative error of P",
+) -> None:
+    """``--tol``, ``--h``, ``--method``, ``--domain``: choices and defaults from
+    Rust (those of ``d``, a ``SolveOptions``; default ``_core.SolveOptions()``)."""
+    if d is None:
+        d = _core.SolveOptions()
+    p.add_argument("--tol", type=float, default=d.tol, help=f"{tol_help} (default {d.tol:g})")
     p.add_argument("--h", type=float, default=d.h, help="fixed node spacing instead of --tol")
     p.add_argument("--method", default=d.method, choices=_core.Method.names)
     p.add_argument(
@@ -146,5 +165,16 @@ def add_solve_parser(sub: Any) -> None:
         "--out", metavar="RESULT.json", help="write the full result (pressure grid included)"
     )
     p.add_argument("--plot", metavar="PNG", help="draw the pressure (needs matplotlib)")
+    p.add_argument(
+        _OVERRIDES[0],
+        type=float,
+        metavar="MU",
+        help="Coulomb friction coefficient of the sliding punch (overrides the scene file)",
+    )
+    p.add_argument(
+        _OVERRIDES[1],
+        metavar="DIR",
+        help="direction of sliding, away from the edge or toward it (overrides the scene file)",
+    )
     add_solve_options(p)
     p.set_defaults(func=_solve)

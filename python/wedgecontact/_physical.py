@@ -110,10 +110,10 @@ class PhysicalScene(_core.PhysicalScene):
         return self.replace(P=force, delta=None, gamma=0.0)
 
     def _fit_coating(
-        self, deltas: Any, forces: Any, fit: Optional[List[str]], weights: Any, tol: Any, h: Any
+        self, deltas: Any, forces: Any, fit: Optional[List[str]], weights: Any, **options: Any
     ) -> Tuple[Dict[str, Any], Dict[str, Any], "PhysicalScene"]:
         """The Rust fit on this scene: (raw result, its dimensionless part, fitted scene)."""
-        raw = _core.fit_coating_physical(self, deltas, forces, fit, weights, tol, h)
+        raw = _core.fit_coating_physical(self, deltas, forces, fit, weights, **options)
         return raw, raw["dimensionless"], PhysicalScene.from_json(raw.pop("scene_json"))
 
 
@@ -122,7 +122,8 @@ class PhysicalSolution:
 
     Attributes
     ----------
-    force : float, N.          center : float, m from the edge (``H``; half-space: from the punch axis).
+    force : float, N.          tangential_force : float, the friction force ``mu P``, N.
+    center : float, m from the edge (``H``; half-space: from the punch axis).
     delta : float, m.          gamma : float, rad.          h : float, node spacing, m.
     x, y : 1-D arrays, m: ``x`` from the edge (half-space: from the punch axis), ``y`` along it.
     pressure : 2-D array, Pa, ``pressure[j, i]`` at ``(x[i], y[j])``; contact: 2-D bool.
@@ -133,6 +134,7 @@ class PhysicalSolution:
     """
 
     force: float
+    tangential_force: float
     center: float
     delta: float
     gamma: float

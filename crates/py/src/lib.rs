@@ -31,6 +31,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<solver::PySolution>()?;
     m.add_class::<options::PySolveOptions>()?;
     m.add_function(wrap_pyfunction!(solver::py_solve, m)?)?;
+    m.add_function(wrap_pyfunction!(solver::py_operator_bytes, m)?)?;
     m.add_function(wrap_pyfunction!(solver::py_curve, m)?)?;
     m.add_function(wrap_pyfunction!(solver::py_table1, m)?)?;
     m.add_function(wrap_pyfunction!(solver::py_punch_form, m)?)?;

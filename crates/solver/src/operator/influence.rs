@@ -8,8 +8,9 @@ use wedgecontact_kernel::Par;
 
 use super::cache::KernelCache;
 use super::fft::{chunks, chunks_fft, dot2, lanes, Fft, C64};
+use super::friction::FrictionPart;
 use super::kstar::{Blocks, KStarPart};
-use crate::base::error::{Result, SolverError};
+use crate::base::error::Result;
 use crate::base::memory;
 use crate::geometry::grid::Grid;
 use crate::model::scene::Scene;
@@ -36,7 +37,7 @@ pub fn rect_integral(x1: f64, x2: f64, y1: f64, y2: f64) -> f64 {
 
 /// `C_R` of a cell at offset `(a h, b h)` on `grid`, at `b * nx + a`: `h`
 /// times the unit cell's integral of `1/R`.
-fn cr_table(grid: &Grid) -> Vec<f64> {
+pub(super) fn cr_table(grid: &Grid) -> Vec<f64> {
     let (nx, ny, h) = (grid.nx, grid.ny, grid.h);
     let mut cr = vec![0.0; nx * ny];
     for b in 0..ny {
@@ -60,6 +61,8 @@ pub struct Operator {
     cr_hat: Vec<f64>,
     /// The blocks with `K_*` on the grid, `None` where `K_*` is not used.
     kstar: Option<Arc<KStarPart>>,
+    /// The friction part `s mu F` (`friction.rs`), `None` without friction.
+    friction: Option<Arc<FrictionPart>>,
     /// Real FFTs along y (period `2 ny - 2`) and along x (`2 nx - 2`).
     fy: Fft,
     fx: Fft,
@@ -71,197 +74,6 @@ pub struct Operator {
 }
 
 impl Operator {
-    /// Bytes one grid needs at least, whatever the scene
-    /// ([`memory::operator_bytes`]: `C_R` and the iteration, a half-space).
-    pub fn bytes_needed(grid: &Grid) -> usize {
-        memory::operator_bytes(grid.nx, grid.ny)
-    }
-
-    /// Bytes a solve of `scene` on `grid` needs at its peak: `C_R`, the
-    /// `K_*` part in the form it takes and the iteration's working set
-    /// ([`memory::working_bytes`]), or the build's peak where that is larger
-    /// (the kernel's transient, `Wedge::dense_bytes`: the Bessel rows of the
-    /// Psi line grow like `1 / (lam + x_lo)` near the edge). Where the
-    /// kernel's radial proxy may hold, the factored part is built (and kept
-    /// in `cache` for the operator) to know whether it does: its attempts
-    /// are small, the dense table it avoids is `8 nx^2 ny` bytes.
-    pub fn bytes_for(
-        scene: &Scene,
-        grid: &Grid,
-        kernel_tol: f64,
-        cache: &KernelCache,
-    ) -> Result<usize> {
-        Self::need(scene, grid, kernel_tol, cache, None)
-    }
-
-    /// Bytes of the `K_*` part on `grid` held in `cache` (0 when none is).
-    pub fn cached_part_bytes(
-        scene: &Scene,
-        grid: &Grid,
-        kernel_tol: f64,
-        cache: &KernelCache,
-    ) -> Result<usize> {
-        if scene.is_half_space() {
-            return Ok(0);
-        }
-        let wedge = cache.wedge(scene, kernel_tol)?;
-        let (radii, dz) = Self::radii(scene, grid, 0.0);
-        Ok([false, true]
-            .into_iter()
-            .map(|dense| cache.held(&wedge, (dense, &radii, &dz)))
-            .sum())
-    }
-
-    /// The radii `lam + x_i + shift` and offsets `dz = m h` of `grid`.
-    fn radii(scene: &Scene, grid: &Grid, shift: f64) -> (Vec<f64>, Vec<f64>) {
-        let radii = grid.x.iter().map(|x| scene.lam + x + shift).collect();
-        let dz = (0..grid.ny).map(|m| m as f64 * grid.h).collect();
-        (radii, dz)
-    }
-
-    /// [`Operator::bytes_for`]; with the rectangle moved `shift` away from
-    /// the edge, the dense form's need, built nothing (near the edge the
-    /// proxy does not hold).
-    fn need(
-        scene: &Scene,
-        grid: &Grid,
-        kernel_tol: f64,
-        cache: &KernelCache,
-        shift: Option<f64>,
-    ) -> Result<usize> {
-        let (nx, ny) = (grid.nx, grid.ny);
-        let half = memory::cr_bytes(nx, ny, true) + memory::working_bytes(nx, ny);
-        if scene.is_half_space() {
-            return Ok(half);
-        }
-        let wedge = cache.wedge(scene, kernel_tol)?;
-        if wedge.is_zero() {
-            return Ok(half);
-        }
-        let (radii, dz) = Self::radii(scene, grid, shift.unwrap_or(0.0));
-        if shift.is_none() {
-            if let Some(p) = Self::factored(&wedge, grid, (&radii, &dz), cache, Par::Rayon)? {
-                let n = p.degree().unwrap_or(usize::MAX);
-                let attempts = wedge.proxy_bytes_to(&radii, &dz, n).unwrap_or(0);
-                return Ok(half + p.bytes().max(attempts));
-            }
-        }
-        Ok(Self::dense_need(&wedge, grid, (&radii, &dz)))
-    }
-
-    /// Bytes of the dense form on `grid`: `C_R` and the working set beside
-    /// the part, or the build's peak (the kernel's table and Bessel rows,
-    /// then the row sums and one `nx ny` slab per thread).
-    fn dense_need(
-        wedge: &wedgecontact_kernel::wedge::Wedge,
-        grid: &Grid,
-        (radii, dz): (&[f64], &[f64]),
-    ) -> usize {
-        let (nx, ny) = (grid.nx, grid.ny);
-        let slabs = 8 * nx * ny * (1 + rayon::current_num_threads());
-        let build = wedge
-            .dense_bytes(radii, dz)
-            .saturating_add(slabs)
-            .max(memory::dense_part_bytes(nx, ny) + memory::working_bytes(nx, ny));
-        build.saturating_add(memory::cr_bytes(nx, ny, false))
-    }
-
-    /// The factored `K_*` part on `grid` (from `cache`, or built and kept
-    /// there), `None` where the kernel's radial proxy is not tried, its
-    /// attempts do not fit the budget, or it does not hold.
-    fn factored(
-        wedge: &wedgecontact_kernel::wedge::Wedge,
-        grid: &Grid,
-        (radii, dz): (&[f64], &[f64]),
-        cache: &KernelCache,
-        par: Par,
-    ) -> Result<Option<Arc<KStarPart>>> {
-        let (nx, ny) = (grid.nx, grid.ny);
-        let Some(attempts) = wedge.proxy_bytes(radii, dz) else {
-            return Ok(None);
-        };
-        let room = memory::cr_bytes(nx, ny, true) + memory::working_bytes(nx, ny);
-        if room.saturating_add(attempts) > memory::MEMORY_BUDGET {
-            return Ok(None);
-        }
-        cache.part(wedge, (false, radii, dz), (room, attempts), || {
-            let Some(table) = wedge.k_star_grid_proxy(radii, dz, par)? else {
-                return Ok(None);
-            };
-            let fy = Fft::new(2 * ny - 2);
-            Ok(Some(KStarPart::low_rank(
-                table,
-                &cr_table(grid),
-                grid,
-                &fy,
-                par,
-            )))
-        })
-    }
-
-    /// Refuse, before anything is allocated, a solve whose peak would
-    /// exceed [`memory::MEMORY_BUDGET`]: [`SolverError::NearEdge`], naming
-    /// `lam - eps` and the smallest one at which the dense form fits at this
-    /// `h`, or [`SolverError::TooLarge`] where it fits at no distance from
-    /// the edge.
-    pub fn check_fits(
-        scene: &Scene,
-        grid: &Grid,
-        kernel_tol: f64,
-        cache: &KernelCache,
-    ) -> Result<()> {
-        let bytes = Self::need(scene, grid, kernel_tol, cache, None)?;
-        if bytes <= memory::MEMORY_BUDGET {
-            return Ok(());
-        }
-        Err(Self::refusal(scene, grid, kernel_tol, cache, bytes))
-    }
-
-    /// The error of a solve needing `bytes`, above the budget.
-    fn refusal(
-        scene: &Scene,
-        grid: &Grid,
-        kernel_tol: f64,
-        cache: &KernelCache,
-        bytes: usize,
-    ) -> SolverError {
-        let budget = memory::MEMORY_BUDGET;
-        let nearest = scene.lam + grid.rect.x_lo;
-        // The smallest shift of the rectangle away from the edge that fits
-        // (the need falls as the nearest node moves out): doubling, then bisection.
-        let fits =
-            |d: f64| Self::need(scene, grid, kernel_tol, cache, Some(d)).is_ok_and(|b| b <= budget);
-        let mut hi = nearest.max(1e-12);
-        while !fits(hi) && hi < 1e6 {
-            hi *= 2.0;
-        }
-        if !fits(hi) {
-            return SolverError::TooLarge {
-                nodes: grid.len(),
-                bytes,
-                budget,
-            };
-        }
-        let mut lo = 0.0;
-        for _ in 0..60 {
-            let mid = 0.5 * (lo + hi);
-            if fits(mid) {
-                hi = mid;
-            } else {
-                lo = mid;
-            }
-        }
-        let gap = scene.lam - scene.eps;
-        SolverError::NearEdge {
-            gap,
-            nearest,
-            h: grid.h,
-            bytes,
-            budget,
-            fits: gap + hi,
-        }
-    }
-
     /// Assemble `C` for `scene` on `grid` with `K_*` at the kernel's default
     /// tolerance and a cache of its own; `K_*` is skipped for the half-space
     /// and for wedges where it vanishes.
@@ -323,6 +135,7 @@ impl Operator {
             cr,
             cr_hat: Vec::new(),
             kstar,
+            friction: None,
             fy,
             fx: Fft::new(2 * nx - 2),
             norm_inf: 0.0,
@@ -333,8 +146,43 @@ impl Operator {
             op.cr_hat = op.cr_spectrum(par);
         }
         op.norm_inf = op.row_sum_max(par);
+        if scene.friction > 0.0 {
+            let tangential = scene.tangential()?;
+            let coef = scene.motion.sign() * scene.friction;
+            let part = FrictionPart::new(coef, scene.nu, scene.lam, tangential.as_ref(), grid);
+            op.norm_inf += part.norm_bound();
+            op.friction = Some(Arc::new(part));
+        }
         op.assembly_seconds = t0.elapsed().as_secs_f64() - kernel_seconds;
         Ok(op)
+    }
+
+    /// False when the operator carries friction (`C + s mu F` is not symmetric).
+    pub fn is_symmetric(&self) -> bool {
+        self.friction.is_none()
+    }
+
+    /// `s mu` of the friction part (0 without friction).
+    pub fn friction_coef(&self) -> f64 {
+        self.friction.as_ref().map_or(0.0, |f| f.coef())
+    }
+
+    /// `s mu F q` alone (zeros without friction).
+    pub fn friction_mul(&self, q: &[f64], _par: Par) -> Vec<f64> {
+        let mut out = vec![0.0; q.len()];
+        if let Some(f) = &self.friction {
+            f.add_product(q, &mut out);
+        }
+        out
+    }
+
+    /// The operator without its friction part: `C` alone (symmetric).
+    pub fn without_friction(&self) -> Operator {
+        let mut op = self.clone();
+        if let Some(f) = op.friction.take() {
+            op.norm_inf -= f.norm_bound();
+        }
+        op
     }
 
     /// The real 2-D spectrum of `C_R`'s even extension: along y for each
@@ -410,20 +258,29 @@ impl Operator {
         let (nx, ny) = (self.grid.nx, self.grid.ny);
         let (i, j, k, l) = (p % nx, p / nx, q % nx, q / nx);
         let m = j.abs_diff(l);
-        match &self.kstar {
+        let c = match &self.kstar {
             Some(t) if m == 0 && i == k => t.diag[i],
             Some(t) => t.value(&self.cr, nx, ny, self.grid.h * self.grid.h, (i, k, m)),
             None => self.cr[m * nx + i.abs_diff(k)],
+        };
+        match &self.friction {
+            Some(f) => c + f.entry((i, j), (k, l)),
+            None => c,
         }
     }
 
     /// Diagonal entry at node `p`.
     pub fn diag(&self, p: usize) -> f64 {
         let i = p % self.grid.nx;
-        self.kstar.as_ref().map_or(self.cr[0], |t| t.diag[i])
+        let c = self.kstar.as_ref().map_or(self.cr[0], |t| t.diag[i]);
+        match &self.friction {
+            Some(f) => c + f.diag(i),
+            None => c,
+        }
     }
 
-    /// Largest absolute row sum `||C||_inf`.
+    /// Largest absolute row sum `||C||_inf` (with friction: `||C||_inf +
+    /// |s mu| ||F||_inf`'s upper bound, which bounds `||C + s mu F||_inf`).
     pub fn norm_inf(&self) -> f64 {
         self.norm_inf
     }
@@ -518,6 +375,9 @@ impl Operator {
             for j in 0..ny {
                 out[j * nx + i] = lines[i * ny + j];
             }
+        }
+        if let Some(f) = &self.friction {
+            f.add_product(q, out);
         }
     }
 
