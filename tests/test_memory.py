@@ -31,8 +31,8 @@ CHILD = textwrap.dedent(
     """
     import json, resource, sys
     import wedgecontact as wc
-    face, k, domain = sys.argv[1], int(sys.argv[2]), sys.argv[3]
-    scene = wc.Scene(face=face, compliance=0.0)
+    face, k, domain, a = sys.argv[1], int(sys.argv[2]), sys.argv[3], float(sys.argv[4])
+    scene = wc.Scene(face=face, compliance=a)
 
     def status_kib(key):
         with open("/proc/self/status") as f:
@@ -51,18 +51,21 @@ CHILD = textwrap.dedent(
     """
 )
 
-SIZES = [("sliding", 256, "fixed"), ("free", 256, "auto"), ("clamped", 384, "fixed")]
+# (face, 1/h, domain, A): bare and coated (Newton holds more than the active set)
+SIZES = [("free", 256, "auto", 0.0), ("clamped", 256, "fixed", 0.3), ("clamped", 384, "fixed", 0.0)]
 pytestmark = pytest.mark.skipif(
     not os.path.exists("/proc/self/status"), reason="reads VmRSS from /proc"
 )
 if os.environ.get("WEDGECONTACT_MEMORY_LARGE"):
-    SIZES += [("clamped", 512, "fixed"), ("clamped", 1024, "fixed")]
+    SIZES += [("clamped", 512, "fixed", 0.3), ("clamped", 1024, "fixed", 0.0)]
 
 
-@pytest.mark.parametrize(("face", "k", "domain"), SIZES)
-def test_operator_bytes_is_the_peak_rss_of_a_solve(face: str, k: int, domain: str) -> None:
+@pytest.mark.parametrize(("face", "k", "domain", "a"), SIZES)
+def test_operator_bytes_is_the_peak_rss_of_a_solve(
+    face: str, k: int, domain: str, a: float
+) -> None:
     run = subprocess.run(
-        [sys.executable, "-c", CHILD, face, str(k), domain],
+        [sys.executable, "-c", CHILD, face, str(k), domain, repr(a)],
         env=dict(os.environ, MALLOC_MMAP_THRESHOLD_="65536"),
         capture_output=True,
         text=True,

@@ -19,9 +19,22 @@ pub const MEMORY_BUDGET: usize = 4 << 30;
 /// 1/512` and `1/1024` on Table 1's rectangle).
 pub const WORK_DOUBLES: usize = 16;
 
-/// Bytes of the iteration's working set on `nx x ny` nodes ([`WORK_DOUBLES`]).
-pub fn working_bytes(nx: usize, ny: usize) -> usize {
-    8 * WORK_DOUBLES * nx * ny
+/// Doubles per node a coated solve holds besides the operator: Newton's
+/// state (`v`, `q`, `C q`, `F`) and its line-search trial, the CG's vectors
+/// on top of [`WORK_DOUBLES`]'s; measured against peak RSS (1.01 of it at
+/// `h = 1/512`, `A = 0.3`).
+pub const COATED_WORK_DOUBLES: usize = 21;
+
+/// Bytes of the iteration's working set on `nx x ny` nodes: [`WORK_DOUBLES`]
+/// each, or [`COATED_WORK_DOUBLES`] for a coated scene (`coated`).
+pub fn working_bytes(nx: usize, ny: usize, coated: bool) -> usize {
+    8 * nx
+        * ny
+        * if coated {
+            COATED_WORK_DOUBLES
+        } else {
+            WORK_DOUBLES
+        }
 }
 
 /// Bytes of `C_R` on `nx x ny` nodes: its table, and its 2-D spectrum where

@@ -113,14 +113,15 @@ impl Operator {
                 None
             } else {
                 let (radii, dz) = Self::radii(scene, grid, 0.0);
-                match Self::factored(&wedge, grid, (&radii, &dz), cache, par)? {
+                let work = memory::working_bytes(nx, ny, scene.compliance > 0.0);
+                match Self::factored(&wedge, grid, (&radii, &dz), cache, par, work)? {
                     Some(p) => Some(p),
                     None => {
-                        let peak = Self::dense_need(&wedge, grid, (&radii, &dz));
+                        let peak = Self::dense_need(&wedge, grid, (&radii, &dz), work);
                         if peak > memory::MEMORY_BUDGET {
                             return Err(Self::refusal(scene, grid, kernel_tol, cache, peak));
                         }
-                        let room = memory::cr_bytes(nx, ny, false) + memory::working_bytes(nx, ny);
+                        let room = memory::cr_bytes(nx, ny, false) + work;
                         cache.part(&wedge, (true, &radii, &dz), (room, peak), || {
                             let table = wedge.k_star_grid_dense(&radii, &dz, par)?;
                             Ok(Some(KStarPart::dense(table, &cr, grid, &fy, par)))

@@ -74,7 +74,8 @@ impl Operator {
         shift: Option<f64>,
     ) -> Result<usize> {
         let (nx, ny) = (grid.nx, grid.ny);
-        let half = memory::cr_bytes(nx, ny, true) + memory::working_bytes(nx, ny);
+        let work = memory::working_bytes(nx, ny, scene.compliance > 0.0);
+        let half = memory::cr_bytes(nx, ny, true) + work;
         if scene.is_half_space() {
             return Ok(half);
         }
@@ -84,25 +85,30 @@ impl Operator {
         }
         let (radii, dz) = Self::radii(scene, grid, shift.unwrap_or(0.0));
         if shift.is_none() {
-            if let Some(p) = Self::factored(&wedge, grid, (&radii, &dz), cache, Par::Rayon)? {
+            if let Some(p) = Self::factored(&wedge, grid, (&radii, &dz), cache, Par::Rayon, work)? {
                 let n = p.degree().unwrap_or(usize::MAX);
                 let attempts = wedge.proxy_bytes_to(&radii, &dz, n).unwrap_or(0);
                 return Ok(half + p.bytes().max(attempts));
             }
         }
-        Ok(Self::dense_need(&wedge, grid, (&radii, &dz)))
+        Ok(Self::dense_need(&wedge, grid, (&radii, &dz), work))
     }
 
     /// Bytes of the dense form on `grid`: `C_R` and the working set beside
     /// the part, or the build's peak (the kernel's table and Bessel rows,
     /// then the row sums and one `nx ny` slab per thread).
-    pub(super) fn dense_need(wedge: &Wedge, grid: &Grid, (radii, dz): (&[f64], &[f64])) -> usize {
+    pub(super) fn dense_need(
+        wedge: &Wedge,
+        grid: &Grid,
+        (radii, dz): (&[f64], &[f64]),
+        work: usize,
+    ) -> usize {
         let (nx, ny) = (grid.nx, grid.ny);
         let slabs = 8 * nx * ny * (1 + rayon::current_num_threads());
         let build = wedge
             .dense_bytes(radii, dz)
             .saturating_add(slabs)
-            .max(memory::dense_part_bytes(nx, ny) + memory::working_bytes(nx, ny));
+            .max(memory::dense_part_bytes(nx, ny) + work);
         build.saturating_add(memory::cr_bytes(nx, ny, false))
     }
 
@@ -115,12 +121,13 @@ impl Operator {
         (radii, dz): (&[f64], &[f64]),
         cache: &KernelCache,
         par: Par,
+        work: usize,
     ) -> Result<Option<Arc<KStarPart>>> {
         let (nx, ny) = (grid.nx, grid.ny);
         let Some(attempts) = wedge.proxy_bytes(radii, dz) else {
             return Ok(None);
         };
-        let room = memory::cr_bytes(nx, ny, true) + memory::working_bytes(nx, ny);
+        let room = memory::cr_bytes(nx, ny, true) + work;
         if room.saturating_add(attempts) > memory::MEMORY_BUDGET {
             return Ok(None);
         }
