@@ -267,7 +267,9 @@ fn cancellation_and_memory_refusal() {
         solve(&wide, &SolveOptions::default()),
         Err(SolverError::InvalidInput { name: "eps", .. })
     ));
-    let r = solve(&scene, &at(1.0 / 2048.0));
+    // (h = 1/2048 fits now that the factored K_* part is counted, not the
+    // dense bound: 1/8192 needs more than the budget even as a half-space.)
+    let r = solve(&scene, &at(1.0 / 8192.0));
     assert!(
         matches!(r, Err(SolverError::TooLarge { bytes, .. }) if bytes > 4 << 30),
         "{r:?}"
