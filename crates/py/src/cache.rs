@@ -58,12 +58,6 @@ impl PyKernelCache {
     }
 }
 
-/// The operator's memory estimate for `nx x ny` nodes (bytes).
-#[pyfunction]
-fn operator_bytes(nx: usize, ny: usize) -> usize {
-    wedgecontact_solver::memory::operator_bytes(nx, ny)
-}
-
 pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<PyKernelCache>()?;
     m.add(
@@ -72,7 +66,6 @@ pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
             inner: DEFAULT.clone(),
         },
     )?;
-    m.add_function(wrap_pyfunction!(operator_bytes, m)?)?;
     m.add("MEMORY_BUDGET", wedgecontact_solver::memory::MEMORY_BUDGET)?;
     Ok(())
 }

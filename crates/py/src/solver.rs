@@ -624,6 +624,41 @@ pub fn py_solve(
     }
 }
 
+/// Bytes a solve needs on its finest grid: `operator_bytes(scene, h, **options)`
+/// (the `K_*` part in its form, built into the process cache where the
+/// kernel's proxy may hold, `C_R` and the iteration's working set), or
+/// `operator_bytes(nx, ny)`, the least a grid of `nx x ny` nodes needs.
+#[pyfunction(name = "operator_bytes")]
+#[pyo3(signature = (scene_or_nx, h_or_ny, **options))]
+pub fn py_operator_bytes(
+    py: Python<'_>,
+    scene_or_nx: &Bound<'_, PyAny>,
+    h_or_ny: &Bound<'_, PyAny>,
+    options: Option<&Bound<'_, PyDict>>,
+) -> PyResult<usize> {
+    if let Ok(nx) = scene_or_nx.extract::<usize>() {
+        if options.is_some_and(|o| !o.is_empty()) {
+            return Err(PyValueError::new_err(
+                "operator_bytes(nx, ny) takes no options (pass a scene and h)",
+            ));
+        }
+        let ny: usize = h_or_ny.extract()?;
+        return Ok(wedgecontact_solver::memory::operator_bytes(nx, ny));
+    }
+    let scene = scene_or_nx
+        .cast::<PyScene>()
+        .map_err(|_| PyValueError::new_err("operator_bytes takes (scene, h) or (nx, ny)"))?
+        .get()
+        .inner
+        .clone();
+    let h: f64 = h_or_ny.extract()?;
+    let opts = crate::options::from_kwargs(options)?;
+    run_cancellable(py, move |_| {
+        wedgecontact_solver::domain::grid_bytes(&scene, &opts, h)
+    })?
+    .map_err(|e| solver_err(py, e))
+}
+
 /// Solve `scenes` in order, each warm-started from the previous one when
 /// `warm` (`wedgecontact_solver::curve`): the solutions before the first
 /// failure, and that failure as an exception object (None when all solved).

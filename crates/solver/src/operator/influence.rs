@@ -10,7 +10,7 @@ use super::cache::KernelCache;
 use super::fft::{chunks, chunks_fft, dot2, lanes, Fft, C64};
 use super::friction::FrictionPart;
 use super::kstar::{Blocks, KStarPart};
-use crate::base::error::{Result, SolverError};
+use crate::base::error::Result;
 use crate::base::memory;
 use crate::geometry::grid::Grid;
 use crate::model::scene::Scene;
@@ -33,6 +33,20 @@ pub fn rect_integral(x1: f64, x2: f64, y1: f64, y2: f64) -> f64 {
         a + b
     };
     f(x2, y2) - f(x1, y2) - f(x2, y1) + f(x1, y1)
+}
+
+/// `C_R` of a cell at offset `(a h, b h)` on `grid`, at `b * nx + a`: `h`
+/// times the unit cell's integral of `1/R`.
+pub(super) fn cr_table(grid: &Grid) -> Vec<f64> {
+    let (nx, ny, h) = (grid.nx, grid.ny, grid.h);
+    let mut cr = vec![0.0; nx * ny];
+    for b in 0..ny {
+        for a in 0..nx {
+            let (x, y) = (a as f64, b as f64);
+            cr[b * nx + a] = h * rect_integral(x - 0.5, x + 0.5, y - 0.5, y + 0.5);
+        }
+    }
+    cr
 }
 
 /// The influence operator on one grid.
@@ -60,90 +74,6 @@ pub struct Operator {
 }
 
 impl Operator {
-    /// Bytes an operator on `grid` needs at most ([`memory::operator_bytes`]).
-    pub fn bytes_needed(grid: &Grid) -> usize {
-        memory::operator_bytes(grid.nx, grid.ny)
-    }
-
-    /// Bytes an operator for `scene` on `grid` needs at most while it is
-    /// built: [`memory::operator_bytes`] with the `K_*` table's transient
-    /// (`Wedge::grid_bytes`: the Bessel rows of the Psi line, which grow like
-    /// `1 / (lam + x_lo)` near the edge) in place of the table alone.
-    pub fn bytes_for(
-        scene: &Scene,
-        grid: &Grid,
-        kernel_tol: f64,
-        cache: &KernelCache,
-    ) -> Result<usize> {
-        Self::need(scene, grid, kernel_tol, cache, 0.0)
-    }
-
-    /// [`Operator::bytes_for`] with the rectangle moved `shift` away from the edge.
-    fn need(
-        scene: &Scene,
-        grid: &Grid,
-        kernel_tol: f64,
-        cache: &KernelCache,
-        shift: f64,
-    ) -> Result<usize> {
-        let (nx, ny) = (grid.nx, grid.ny);
-        let all = memory::operator_bytes(nx, ny);
-        if scene.is_half_space() {
-            return Ok(all);
-        }
-        let wedge = cache.wedge(scene, kernel_tol)?;
-        if wedge.is_zero() {
-            return Ok(all);
-        }
-        let radii: Vec<f64> = grid.x.iter().map(|x| scene.lam + x + shift).collect();
-        let dz: Vec<f64> = (0..ny).map(|m| m as f64 * grid.h).collect();
-        let table = memory::kstar_bytes(nx, ny);
-        Ok((all - table).saturating_add(table.max(wedge.grid_bytes(&radii, &dz))))
-    }
-
-    /// Refuse, before anything is allocated, an operator whose build would
-    /// exceed [`memory::MEMORY_BUDGET`] ([`SolverError::NearEdge`], naming
-    /// `lam - eps` and the smallest one that fits at this `h`).
-    pub fn check_fits(
-        scene: &Scene,
-        grid: &Grid,
-        kernel_tol: f64,
-        cache: &KernelCache,
-    ) -> Result<()> {
-        let budget = memory::MEMORY_BUDGET;
-        let bytes = Self::need(scene, grid, kernel_tol, cache, 0.0)?;
-        if bytes <= budget {
-            return Ok(());
-        }
-        let nearest = scene.lam + grid.rect.x_lo;
-        // The smallest shift of the rectangle away from the edge that fits
-        // (the need falls as the nearest node moves out): doubling, then bisection.
-        let fits =
-            |d: f64| Self::need(scene, grid, kernel_tol, cache, d).is_ok_and(|b| b <= budget);
-        let mut hi = nearest.max(1e-12);
-        while !fits(hi) && hi < 1e6 {
-            hi *= 2.0;
-        }
-        let mut lo = 0.0;
-        for _ in 0..60 {
-            let mid = 0.5 * (lo + hi);
-            if fits(mid) {
-                hi = mid;
-            } else {
-                lo = mid;
-            }
-        }
-        let gap = scene.lam - scene.eps;
-        Err(SolverError::NearEdge {
-            gap,
-            nearest,
-            h: grid.h,
-            bytes,
-            budget,
-            fits: gap + hi,
-        })
-    }
-
     /// Assemble `C` for `scene` on `grid` with `K_*` at the kernel's default
     /// tolerance and a cache of its own; `K_*` is skipped for the half-space
     /// and for wedges where it vanishes.
@@ -159,7 +89,9 @@ impl Operator {
 
     /// As [`Operator::new`], with `K_*` to `kernel_tol` relative to
     /// `1/(r + x)`, the wedge and its `K_*` part taken from (and kept in) `cache`.
-    /// The grid's size was checked against the memory budget by [`Grid::on`].
+    /// The grid's size was checked against the memory budget by [`Grid::on`];
+    /// a dense `K_*` part beyond the budget is refused here, before its
+    /// table is allocated.
     pub fn with_kernel_tol(
         scene: &Scene,
         grid: &Grid,
@@ -167,22 +99,12 @@ impl Operator {
         kernel_tol: f64,
         cache: &KernelCache,
     ) -> Result<Operator> {
-        let (nx, ny, h) = (grid.nx, grid.ny, grid.h);
+        let (nx, ny) = (grid.nx, grid.ny);
         let t0 = Instant::now();
-        // 1/R on a cell at offset (a h, b h): h times the unit-cell integral.
-        let unit = |a: usize, b: usize| {
-            let (a, b) = (a as f64, b as f64);
-            h * rect_integral(a - 0.5, a + 0.5, b - 0.5, b + 0.5)
-        };
-        let mut cr = vec![0.0; nx * ny];
-        for b in 0..ny {
-            for a in 0..nx {
-                cr[b * nx + a] = unit(a, b);
-            }
-        }
+        let cr = cr_table(grid);
         let fy = Fft::new(2 * ny - 2);
         // Kernel time: the wedge and its K_* table (not their transform).
-        let (t1, mut transform) = (Instant::now(), 0.0);
+        let t1 = Instant::now();
         let kstar = if scene.is_half_space() {
             None
         } else {
@@ -190,20 +112,25 @@ impl Operator {
             if wedge.is_zero() {
                 None
             } else {
-                let radii: Vec<f64> = grid.x.iter().map(|x| scene.lam + x).collect();
-                let dz: Vec<f64> = (0..ny).map(|m| m as f64 * h).collect();
-                let room = memory::operator_bytes(nx, ny) - memory::kstar_bytes(nx, ny);
-                let peak = Self::need(scene, grid, kernel_tol, cache, 0.0)?;
-                Some(cache.part(&wedge, &radii, &dz, (room, peak), || {
-                    let table = wedge.k_star_grid_factored(&radii, &dz, par)?;
-                    let t = Instant::now();
-                    let part = KStarPart::new(table, &cr, grid, &fy, par);
-                    transform = t.elapsed().as_secs_f64();
-                    Ok(part)
-                })?)
+                let (radii, dz) = Self::radii(scene, grid, 0.0);
+                let work = memory::working_bytes(nx, ny, scene.compliance > 0.0);
+                match Self::factored(&wedge, grid, (&radii, &dz), cache, par, work)? {
+                    Some(p) => Some(p),
+                    None => {
+                        let peak = Self::dense_need(&wedge, grid, (&radii, &dz), work);
+                        if peak > memory::MEMORY_BUDGET {
+                            return Err(Self::refusal(scene, grid, kernel_tol, cache, peak));
+                        }
+                        let room = memory::cr_bytes(nx, ny, false) + work;
+                        cache.part(&wedge, (true, &radii, &dz), (room, peak), || {
+                            let table = wedge.k_star_grid_dense(&radii, &dz, par)?;
+                            Ok(Some(KStarPart::dense(table, &cr, grid, &fy, par)))
+                        })?
+                    }
+                }
             }
         };
-        let kernel_seconds = t1.elapsed().as_secs_f64() - transform;
+        let kernel_seconds = t1.elapsed().as_secs_f64();
         let mut op = Operator {
             grid: grid.clone(),
             cr,
@@ -727,13 +654,13 @@ mod tests {
 
     #[test]
     fn too_large_grids_are_refused() {
-        for h in [1.0 / 1024.0, 1.0 / 2048.0, 1e-12] {
+        for h in [1.0 / 4096.0, 1e-12] {
             assert!(matches!(
                 Grid::new(0.5, h),
                 Err(SolverError::TooLarge { budget, .. }) if budget == memory::MEMORY_BUDGET
             ));
         }
-        let fits = Grid::new(0.5, 1.0 / 512.0).unwrap();
+        let fits = Grid::new(0.5, 1.0 / 2048.0).unwrap();
         assert!(Operator::bytes_needed(&fits) <= memory::MEMORY_BUDGET);
     }
 }

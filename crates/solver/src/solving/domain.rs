@@ -29,6 +29,7 @@ use crate::base::error::{Result, SolverError};
 use crate::geometry::grid::{Grid, Rectangle};
 use crate::geometry::punch::Profile;
 use crate::model::scene::{Load, Scene};
+use crate::operator::Operator;
 use crate::report::solution::Solution;
 use crate::solving::equilibrium::GridSolution;
 use crate::solving::refine;
@@ -375,6 +376,55 @@ pub fn solve_from(
         }
         Domain::Auto => auto(scene, opts, start, levels),
     }
+}
+
+/// The first grid a solve of `scene` at fixed spacing `h` builds (its
+/// finest): on the paper's `S`, the given rectangle, or the automatic one
+/// (the bounding box of `S0`; under force control the paper's `S`).
+pub fn first_grid(scene: &Scene, opts: &SolveOptions, h: f64) -> Result<Grid> {
+    match opts.domain {
+        Domain::Fixed => Grid::new(scene.eps, h),
+        Domain::Given(rect) => Grid::on(&rect, h),
+        Domain::Auto => {
+            let a = Auto {
+                scene,
+                fallback: Rectangle::paper(scene.eps),
+            };
+            let start = match scene.load {
+                Load::Displacement { delta, gamma } => a.s0(delta, gamma),
+                Load::Force { .. } => a.fallback,
+            };
+            Grid::on(&a.snap(start, h), h)
+        }
+    }
+}
+
+/// Bytes a solve of `scene` at fixed spacing `h` needs at its peak, on its
+/// finest grid: there [`Operator::bytes_for`] (`C_R`, the `K_*` part in its
+/// form and the iteration's working set), beside what the coarser grids of
+/// the error estimate left (their `K_*` parts, kept in `opts.cache`, and
+/// their pressures, two vectors each). The `K_*` parts are built into
+/// `opts.cache` where the kernel's proxy may hold (as the solve would).
+///
+/// ```
+/// use wedgecontact_solver::{domain::grid_bytes, Domain, Face, Scene, SolveOptions};
+/// let opts = SolveOptions { domain: Domain::Fixed, ..Default::default() };
+/// let b = grid_bytes(&Scene::table1(Face::Clamped, 0.0), &opts, 1.0 / 64.0).unwrap();
+/// assert!(b > 65 * 129 * 8 * 18 && b < 16 << 20);
+/// ```
+pub fn grid_bytes(scene: &Scene, opts: &SolveOptions, h: f64) -> Result<usize> {
+    scene.validate()?;
+    let grid_for = |h: f64| first_grid(scene, opts, h);
+    let tol = opts.kernel_tol();
+    let mut held = 0usize;
+    let mut peak = 0usize;
+    for hl in refine::fixed_levels(scene.eps, h, &grid_for)? {
+        let grid = grid_for(hl)?;
+        let need = Operator::bytes_for(scene, &grid, tol, &opts.cache)?;
+        peak = peak.max(held.saturating_add(need));
+        held += Operator::cached_part_bytes(scene, &grid, tol, &opts.cache)? + 16 * grid.len();
+    }
+    Ok(peak)
 }
 
 fn given(
