@@ -1,13 +1,13 @@
 //! The `K_*` part of the operator on one grid, in the frequency domain along y.
 
-use faer::linalg::matmul::matmul;
-use faer::{Accum, MatMut, MatRef};
 use rayon::prelude::*;
 use wedgecontact_kernel::wedge::{ChebyshevTable, KStarTable};
 use wedgecontact_kernel::Par;
 
+use super::abs_sums::Factors;
 use super::fft::{chunks_fft, dot2, Fft, Work};
 use crate::geometry::grid::Grid;
+use wedgecontact_kernel::par::dot;
 
 /// The `K_*` part of an operator on one grid, in the frequency domain along
 /// y: a pure function of the wedge and the grid, kept in a [`KernelCache`]
@@ -130,8 +130,8 @@ impl KStarPart {
     }
 
     /// Keep the proxy's factors and the spectra of `h^2 D_m[p][q]` along y.
-    /// The row sums need the interpolated table, one line at a time by two
-    /// matrix products (serial each, so the bits do not depend on the
+    /// The row sums come from the factors by blocks of one proven sign
+    /// (`abs_sums.rs`, serial per line, so the bits do not depend on the
     /// threads); the diagonal is summed in the kernel's order (bit for bit
     /// the dense part's).
     pub(super) fn low_rank(
@@ -161,47 +161,7 @@ impl KStarPart {
                 cr[0] + h2 * k
             })
             .collect();
-        // Line i: e[q][m] = sum_p L[i][p] D_m[p][q], then the block row
-        // K[m][k] = sum_q e[q][m] L[k][q] (offset-major, so that the sums over
-        // k run over contiguous rows of K and of C_R).
-        let lmat = MatRef::from_row_major_slice(lag, nx, n);
-        let line = |(e, row): &mut (Vec<f64>, Vec<f64>), i: usize, sums: &mut [f64]| {
-            matmul(
-                MatMut::from_row_major_slice_mut(e, 1, n * ny),
-                Accum::Replace,
-                MatRef::from_row_major_slice(&lag[i * n..(i + 1) * n], 1, n),
-                MatRef::from_row_major_slice(d, n, n * ny),
-                1.0,
-                faer::Par::Seq,
-            );
-            matmul(
-                MatMut::from_row_major_slice_mut(row, ny, nx),
-                Accum::Replace,
-                MatRef::from_column_major_slice(e, ny, n),
-                lmat.transpose(),
-                1.0,
-                faer::Par::Seq,
-            );
-            for (m, sum) in sums.iter_mut().enumerate() {
-                let (c, k) = (&cr[m * nx..(m + 1) * nx], &row[m * nx..(m + 1) * nx]);
-                *sum = abs_row(c, k, i, h2);
-            }
-        };
-        let mut abs_sums = vec![0.0; nx * ny];
-        let init = || (vec![0.0; n * ny], vec![0.0; nx * ny]);
-        match par {
-            Par::Seq => {
-                let mut w = init();
-                abs_sums
-                    .chunks_mut(ny)
-                    .enumerate()
-                    .for_each(|(i, sums)| line(&mut w, i, sums));
-            }
-            Par::Rayon => abs_sums
-                .par_chunks_mut(ny)
-                .enumerate()
-                .for_each_init(init, |w, (i, sums)| line(w, i, sums)),
-        }
+        let abs_sums = Factors::new(lag, d, &c.radii, n, h2).abs_sums(cr, ny, par);
         // Spectra per pair (p, q), [pq][f], then frequency-major [f][pq].
         let mut spec = vec![0.0; n * n * ny];
         chunks_fft(par, fy, &mut spec, ny, |w, pq, out| {
@@ -274,19 +234,6 @@ impl KStarPart {
     }
 }
 
-/// `sum_k |C_R(|i - k|, m) + h2 K[m][k]|` from the row `c` of `C_R` at
-/// offset `m` and `k` of `K`: `k < i` reads `c` backwards from `i`, `k >= i`
-/// forwards from 0 (both contiguous).
-fn abs_row(c: &[f64], k: &[f64], i: usize, h2: f64) -> f64 {
-    let below: f64 = k[..i]
-        .iter()
-        .zip(c[1..=i].iter().rev())
-        .map(|(k, c)| (c + h2 * k).abs())
-        .sum();
-    let above: f64 = k[i..].iter().zip(c).map(|(k, c)| (c + h2 * k).abs()).sum();
-    below + above
-}
-
 impl LowRank {
     /// `out[i] += sum_k (L hat D_f L^T)[i][k] (re, im)[k]` over `k` in
     /// `klo..khi` (elsewhere `re`, `im` vanish); `out` is `[re | im][i]`.
@@ -322,6 +269,31 @@ impl LowRank {
             let (a, b) = dot2(&self.lag[i * n..(i + 1) * n], &vr, &vi);
             or[i] += a;
             oi[i] += b;
+        }
+    }
+
+    /// [`LowRank::add_product`] of one real vector (the mirror-even
+    /// products of `influence.rs`): `out[i] += sum_k (L hat D_f L^T)[i][k] r[k]`.
+    pub(super) fn add_product_one(
+        &self,
+        f: usize,
+        r: &[f64],
+        (klo, khi): (usize, usize),
+        out: &mut [f64],
+    ) {
+        let n = self.n;
+        let mut u = vec![0.0; n];
+        for k in klo..khi {
+            let lk = &self.lag[k * n..(k + 1) * n];
+            let a = r[k];
+            for p in 0..n {
+                u[p] += lk[p] * a;
+            }
+        }
+        let dh = &self.dhat[f * n * n..(f + 1) * n * n];
+        let v: Vec<f64> = (0..n).map(|p| dot(&dh[p * n..(p + 1) * n], &u)).collect();
+        for (i, o) in out.iter_mut().enumerate() {
+            *o += dot(&self.lag[i * n..(i + 1) * n], &v);
         }
     }
 }

@@ -35,6 +35,7 @@
 //! cache of `K_*` parts and wedges ([`cache`]), the FFTs and parallel loops
 //! (`fft.rs`). Above the scene, below the methods.
 
+mod abs_sums;
 pub mod cache;
 mod fft;
 mod friction;
