@@ -174,6 +174,9 @@ class Solution(_core.Solution):
     levels : list of (h, P) per grid solved ((h, delta) under force control).
     kernel_tol, residual_tol : float, the kernel and iteration tolerances used.
     timings : dict of seconds (kernel, assembly, iteration, total).
+    products : dict, the operator products on the finest grid: ``total``, and
+        ``mirror``, those of a pressure even in y (a centred punch: half the
+        transforms along x and of the ``K_*`` products, the same to rounding).
     no_contact : bool, True when the punch does not touch.
     """
 
@@ -201,6 +204,7 @@ class Solution(_core.Solution):
     kernel_tol: float
     residual_tol: float
     timings: Dict[str, float]
+    products: Dict[str, int]
     no_contact: bool
 
     _repr_html_ = _repr.solution_html  # Jupyter: key figures and a pressure picture

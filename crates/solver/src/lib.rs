@@ -57,7 +57,7 @@ pub use grid::Rectangle;
 pub use method::{Attempt, Method, Scheme, Termination};
 pub use punch::{BoundingBox, Profile};
 pub use refine::{EstimateRule, Kind};
-pub use report::{ForceValue, Solution, Timings};
+pub use report::{ForceValue, Products, Solution, Timings};
 pub use scene::{Load, Motion, Scene};
 pub use solving::{curve, solve, SolveOptions};
 pub use wedgecontact_kernel::{wedge::Face, KernelError, Par};

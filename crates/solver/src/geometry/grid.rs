@@ -137,3 +137,21 @@ impl Grid {
         out
     }
 }
+
+/// True when `v` (row-major, `nx x ny`) is even in y bit for bit: row `j`
+/// equals row `ny - 1 - j`.
+pub(crate) fn is_even_in_y<T: PartialEq>(v: &[T], nx: usize, ny: usize) -> bool {
+    (0..ny / 2).all(|j| v[j * nx..(j + 1) * nx] == v[(ny - 1 - j) * nx..(ny - j) * nx])
+}
+
+/// Replace rows `j` and `ny - 1 - j` of `v` by their mean: even in y bit
+/// for bit (`a + b = b + a`).
+pub(crate) fn mirror_mean(v: &mut [f64], nx: usize, ny: usize) {
+    for j in 0..ny / 2 {
+        let (lo, hi) = v.split_at_mut((ny - 1 - j) * nx);
+        for (a, b) in lo[j * nx..(j + 1) * nx].iter_mut().zip(&mut hi[..nx]) {
+            let m = 0.5 * (*a + *b);
+            (*a, *b) = (m, m);
+        }
+    }
+}

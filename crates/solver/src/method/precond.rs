@@ -10,7 +10,7 @@ use realfft::num_complex::Complex;
 use realfft::{RealFftPlanner, RealToComplex};
 use std::sync::Arc;
 
-use crate::geometry::grid::Grid;
+use crate::geometry::grid::{is_even_in_y, mirror_mean, Grid};
 use crate::operator::chunks;
 use wedgecontact_kernel::Par;
 
@@ -57,6 +57,12 @@ impl SqrtLaplacian {
             *o *= s;
         }
         self.dst2(out, par);
+        // `M` commutes with y -> -y: an input even in y bit for bit gets an
+        // output even bit for bit (the mean of the mirror values, which
+        // differ by rounding), so a centred punch's iterates stay even.
+        if is_even_in_y(x, self.nx, self.ny) {
+            mirror_mean(out, self.nx, self.ny);
+        }
     }
 
     /// Orthonormal DST-I along x, then along y (on the transpose), in place.

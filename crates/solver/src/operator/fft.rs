@@ -5,8 +5,42 @@
 use rayon::prelude::*;
 use realfft::num_complex::Complex;
 use realfft::{ComplexToReal, RealFftPlanner, RealToComplex};
-use std::sync::Arc;
+use std::sync::{Arc, Mutex};
 use wedgecontact_kernel::Par;
+
+/// Buffers kept between products: a product takes one set (or makes one
+/// when every set is in use, e.g. by another thread) and gives it back, so
+/// the iteration does not map fresh pages each product (about a tenth of
+/// a bare solve's time went to those page faults). A clone starts empty.
+#[derive(Default)]
+pub(crate) struct Pool<T>(Mutex<Vec<T>>);
+
+impl<T> Pool<T> {
+    /// A set from the pool, or `make()`.
+    pub(crate) fn take(&self, make: impl FnOnce() -> T) -> T {
+        let got = self.0.lock().ok().and_then(|mut v| v.pop());
+        got.unwrap_or_else(make)
+    }
+
+    /// Give a set back.
+    pub(crate) fn give(&self, t: T) {
+        if let Ok(mut v) = self.0.lock() {
+            v.push(t);
+        }
+    }
+}
+
+impl<T> Clone for Pool<T> {
+    fn clone(&self) -> Self {
+        Pool(Mutex::new(Vec::new()))
+    }
+}
+
+impl<T> std::fmt::Debug for Pool<T> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str("Pool")
+    }
+}
 
 /// A complex number in f64.
 pub(crate) type C64 = Complex<f64>;

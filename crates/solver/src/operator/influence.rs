@@ -1,18 +1,20 @@
 //! The influence operator `C` on one grid ([`Operator`]): `C_R` by its 2-D
 //! circulant, `C_*` from its `K_*` part (`kstar.rs`) (module docs of [`crate::operator`]).
 
+use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::Arc;
 use std::time::Instant;
+use wedgecontact_kernel::par::dot;
 use wedgecontact_kernel::wedge::WedgeOptions;
 use wedgecontact_kernel::Par;
 
 use super::cache::KernelCache;
-use super::fft::{chunks, chunks_fft, dot2, lanes, Fft, C64};
+use super::fft::{chunks, chunks_fft, dot2, lanes, Fft, Pool, C64};
 use super::friction::FrictionPart;
 use super::kstar::{Blocks, KStarPart};
 use crate::base::error::Result;
 use crate::base::memory;
-use crate::geometry::grid::Grid;
+use crate::geometry::grid::{is_even_in_y, mirror_mean, Grid};
 use crate::model::scene::Scene;
 
 /// `Int_{[x1,x2] x [y1,y2]} dx dy / sqrt(x^2 + y^2)` by the antiderivative
@@ -49,6 +51,44 @@ pub(super) fn cr_table(grid: &Grid) -> Vec<f64> {
     cr
 }
 
+/// `Y_f = i^-f Z` of a real `Z` (the inverse of [`Operator::apply`]'s phase).
+fn unphase(f: usize, z: f64) -> C64 {
+    match f % 4 {
+        0 => C64::new(z, 0.0),
+        1 => C64::new(0.0, -z),
+        2 => C64::new(-z, 0.0),
+        _ => C64::new(0.0, z),
+    }
+}
+
+/// Two counters; a clone starts at zero (it is another operator's count).
+#[derive(Debug, Default)]
+struct Counts([AtomicUsize; 2]);
+
+impl Clone for Counts {
+    fn clone(&self) -> Self {
+        Counts::default()
+    }
+}
+
+impl std::ops::Deref for Counts {
+    type Target = [AtomicUsize; 2];
+    fn deref(&self) -> &Self::Target {
+        &self.0
+    }
+}
+
+/// The buffers of one product: every entry is written before it is read,
+/// so reused buffers give the bits of fresh ones.
+#[derive(Default)]
+struct Buffers {
+    cols: Vec<C64>,
+    sre: Vec<f64>,
+    sim: Vec<f64>,
+    yr: Vec<f64>,
+    lines: Vec<f64>,
+}
+
 /// The influence operator on one grid.
 #[derive(Debug, Clone)]
 pub struct Operator {
@@ -67,6 +107,10 @@ pub struct Operator {
     fy: Fft,
     fx: Fft,
     norm_inf: f64,
+    /// The products' buffers, reused ([`Pool`]).
+    buffers: Pool<Buffers>,
+    /// Products `[general, mirror-even]`.
+    products: Counts,
     /// Seconds spent in the kernel crate (`K_*` table).
     pub kernel_seconds: f64,
     /// Seconds spent assembling `C_R` and the spectra.
@@ -140,6 +184,8 @@ impl Operator {
             fy,
             fx: Fft::new(2 * nx - 2),
             norm_inf: 0.0,
+            buffers: Pool::default(),
+            products: Counts::default(),
             kernel_seconds,
             assembly_seconds: 0.0,
         };
@@ -288,15 +334,40 @@ impl Operator {
 
     /// `out = C q` (both row-major on the grid). `Par::Seq` and `Par::Rayon`
     /// give identical results: the same scalar code computes each value.
+    ///
+    /// A `q` even in y bit for bit (`q(x, y_j) = q(x, y_{ny-1-j})`, a
+    /// centred punch's iterate) takes half the transforms along x and half
+    /// the `K_*` products: on the period `2 ny - 2` the column spectra of an
+    /// even column are `i^-f R_f` with `R_f` real (the phase of its centre
+    /// `(ny - 1) / 2` is exactly `pi f / 2`), and `C`'s action per bin is
+    /// real-linear, so it acts on `R_f` once. The result differs from the
+    /// general path by rounding and is made even bit for bit (the mean of
+    /// the two mirror values), so the iterates stay even. Counted by
+    /// [`Operator::mirror_products`].
     pub fn apply(&self, q: &[f64], out: &mut [f64], par: Par) {
+        self.apply_with(q, out, par, true)
+    }
+
+    /// [`Operator::apply`], the mirror path allowed or not.
+    fn apply_with(&self, q: &[f64], out: &mut [f64], par: Par, mirror: bool) {
         let (nx, ny) = (self.grid.nx, self.grid.ny);
+        let even = mirror && self.friction.is_none() && is_even_in_y(q, nx, ny);
+        self.products[usize::from(even)].fetch_add(1, Ordering::Relaxed);
         let ly = self.fy.len();
         // One decision for the whole product: coarse grids run serially.
         let dense = if self.kstar.is_some() { 4 * nx } else { 0 };
         let par = par.for_work(nx * ny * (dense + 100));
+        let mut b = self.buffers.take(Buffers::default);
+        let Buffers {
+            cols,
+            sre,
+            sim,
+            yr,
+            lines,
+        } = &mut b;
         // Spectra of the columns x = x_k along y, [k][f] ...
-        let mut cols = vec![C64::default(); nx * ny];
-        chunks_fft(par, &self.fy, &mut cols, ny, |w, k, s| {
+        cols.resize(nx * ny, C64::default());
+        chunks_fft(par, &self.fy, cols, ny, |w, k, s| {
             w.x.fill(0.0);
             for j in 0..ny {
                 w.x[j] = q[j * nx + k];
@@ -305,7 +376,8 @@ impl Operator {
             s.copy_from_slice(&w.spec);
         });
         // ... stored frequency-major, [f][k], for contiguous products.
-        let (mut sre, mut sim) = (vec![0.0; ny * nx], vec![0.0; ny * nx]);
+        sre.resize(ny * nx, 0.0);
+        sim.resize(ny * nx, 0.0);
         for k in 0..nx {
             for f in 0..ny {
                 let c = cols[k * ny + f];
@@ -313,7 +385,18 @@ impl Operator {
                 sim[f * nx + k] = c.im;
             }
         }
-        drop(cols);
+        if even {
+            // R_f = Re(i^f Q_f), exactly (no rounding): sre now holds R.
+            for f in 0..ny {
+                let (r, i) = (&mut sre[f * nx..(f + 1) * nx], &sim[f * nx..(f + 1) * nx]);
+                match f % 4 {
+                    0 => {}
+                    1 => r.iter_mut().zip(i).for_each(|(r, i)| *r = -i),
+                    2 => r.iter_mut().for_each(|r| *r = -*r),
+                    _ => r.copy_from_slice(i),
+                }
+            }
+        }
         // Without K_*, C_R per bin f: the circulant along x, on the real and
         // imaginary parts separately (its spectrum is real); [f][re | im][i].
         let dense = match self.kstar.as_deref() {
@@ -333,10 +416,12 @@ impl Operator {
         // Columns of q that vanish have zero spectra: the sums skip them in
         // whole lanes of four ([`dot2`]), adding only exact zeros less.
         let (klo, khi) = lanes(nx, |k| (0..ny).any(|j| q[j * nx + k] != 0.0));
-        let mut yr = vec![0.0; if dense.is_none() { ny * 2 * nx } else { 0 }];
-        chunks_fft(par, &self.fx, &mut yr, 2 * nx, |w, f, out| {
+        yr.resize(if dense.is_none() { ny * 2 * nx } else { 0 }, 0.0);
+        let (sre, sim) = (&*sre, &*sim);
+        chunks_fft(par, &self.fx, yr, 2 * nx, |w, f, out| {
             let c = &self.cr_hat[f * nx..(f + 1) * nx];
-            for (part, src) in [&sre, &sim].into_iter().enumerate() {
+            let parts = if even { 1 } else { 2 };
+            for (part, src) in [sre, sim].into_iter().enumerate().take(parts) {
                 w.x.fill(0.0);
                 w.x[..nx].copy_from_slice(&src[f * nx..(f + 1) * nx]);
                 self.fx.forward(w);
@@ -346,17 +431,30 @@ impl Operator {
                 self.fx.inverse(w);
                 out[part * nx..(part + 1) * nx].copy_from_slice(&w.x[..nx]);
             }
-            if let Some(lr) = low_rank {
-                let s = f * nx..(f + 1) * nx;
-                lr.add_product(f, &sre[s.clone()], &sim[s], (klo, khi), out);
+            match low_rank {
+                Some(lr) if even => {
+                    lr.add_product_one(f, &sre[f * nx..(f + 1) * nx], (klo, khi), &mut out[..nx])
+                }
+                Some(lr) => {
+                    let s = f * nx..(f + 1) * nx;
+                    lr.add_product(f, &sre[s.clone()], &sim[s], (klo, khi), out);
+                }
+                None => {}
             }
         });
         // Per line i: Y_f = sum_k hat T_f[i][k] Q_f[k] (or the products
         // above), then back to y.
-        let mut lines = vec![0.0; nx * ny];
-        chunks_fft(par, &self.fy, &mut lines, ny, |w, i, line| {
+        lines.resize(nx * ny, 0.0);
+        let yr = &*yr;
+        chunks_fft(par, &self.fy, lines, ny, |w, i, line| {
             for f in 0..ny {
                 w.spec[f] = match dense {
+                    Some(hat) if even => {
+                        let row = (i * ny + f) * nx;
+                        let t = &hat[row + klo..row + khi];
+                        unphase(f, dot(t, &sre[f * nx + klo..f * nx + khi]))
+                    }
+                    None if even => unphase(f, yr[f * 2 * nx + i]),
                     Some(hat) => {
                         let row = (i * ny + f) * nx;
                         let t = &hat[row + klo..row + khi];
@@ -377,9 +475,20 @@ impl Operator {
                 out[j * nx + i] = lines[i * ny + j];
             }
         }
+        if even {
+            mirror_mean(out, nx, ny);
+        }
+        self.buffers.give(b);
         if let Some(f) = &self.friction {
             f.add_product(q, out);
         }
+    }
+
+    /// Products so far `(general, mirror-even)` (see [`Operator::apply`]);
+    /// a clone starts at zero.
+    pub fn mirror_products(&self) -> (usize, usize) {
+        let [a, b] = &*self.products;
+        (a.load(Ordering::Relaxed), b.load(Ordering::Relaxed))
     }
 
     /// `C q` as a new vector.
@@ -649,6 +758,70 @@ mod tests {
             let q: Vec<f64> = (0..n).map(|p| (p % 5) as f64).collect();
             assert_eq!(par.mul(&q, Par::Seq), op.mul(&q, Par::Seq));
             assert_eq!(par.norm_inf().to_bits(), op.norm_inf().to_bits());
+        }
+    }
+
+    #[test]
+    fn mirror_even_products_equal_the_general_ones_to_rounding() {
+        // Half-space, dense K_* (ny = 9) and factored K_* (65 radii), with
+        // ny odd and even; an even q takes the mirror path, an uneven one not.
+        let mut half = Scene::table1(Face::Sliding, 0.0);
+        half.lam = f64::INFINITY;
+        let r = crate::geometry::grid::Rectangle {
+            x_lo: -0.25,
+            x_hi: 0.25,
+            y_half: 1.0 / 32.0,
+        };
+        let wide = crate::geometry::grid::Rectangle {
+            x_lo: -0.3,
+            x_hi: 0.2,
+            y_half: 0.4375,
+        };
+        for (scene, grid) in [
+            (half, Grid::new(0.5, 0.125).unwrap()),
+            (
+                Scene::table1(Face::Clamped, 0.0),
+                Grid::new(0.5, 0.25).unwrap(),
+            ),
+            (
+                Scene::table1(Face::Clamped, 0.0),
+                Grid::on(&r, 1.0 / 128.0).unwrap(),
+            ),
+            (
+                Scene::table1(Face::Free, 0.0),
+                Grid::on(&wide, 1.0 / 64.0).unwrap(),
+            ),
+        ] {
+            let op = Operator::new(&scene, &grid, Par::Seq).unwrap();
+            let (nx, ny, n) = (grid.nx, grid.ny, grid.len());
+            let mut q: Vec<f64> = (0..n)
+                .map(|p| {
+                    let (i, j) = (p % nx, p / nx);
+                    let y = (j as f64 - (ny - 1) as f64 / 2.0).abs();
+                    if i % 7 == 3 {
+                        0.0
+                    } else {
+                        (1.0 + i as f64).ln() * (0.3 * y).cos() + 0.1
+                    }
+                })
+                .collect();
+            assert!(is_even_in_y(&q, nx, ny));
+            let fast = op.mul(&q, Par::Seq);
+            let mut slow = vec![0.0; n];
+            op.apply_with(&q, &mut slow, Par::Seq, false);
+            assert_eq!(op.mirror_products(), (1, 1));
+            assert!(is_even_in_y(&fast, nx, ny));
+            let scale = op.norm_inf() * q.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+            let err = fast
+                .iter()
+                .zip(&slow)
+                .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
+            assert!(err <= 1e-14 * scale, "{:?} {nx}x{ny}: {err:e}", scene.face);
+            assert_eq!(op.mul(&q, Par::Rayon), fast);
+            // one value off the mirror: the general path
+            q[1] += 1.0;
+            let _ = op.mul(&q, Par::Seq);
+            assert_eq!(op.mirror_products(), (2, 2));
         }
     }
 

@@ -12,4 +12,4 @@ pub mod solution;
 pub use attempt::{Attempt, Method, Scheme, Termination};
 pub use estimate::EstimateRule;
 pub use rectangle::Rectangle;
-pub use solution::{ForceValue, Solution, Timings};
+pub use solution::{ForceValue, Products, Solution, Timings};

@@ -32,6 +32,18 @@ pub struct Timings {
     pub total: f64,
 }
 
+/// The operator products `C q` of the finest grid and the savings the scene
+/// allowed in them ([`crate::operator::Operator::apply`]).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize)]
+pub struct Products {
+    /// Every product.
+    pub total: usize,
+    /// Those of a pressure even in y bit for bit (a centred punch whose gap
+    /// and base are even): half the transforms along x and half the `K_*`
+    /// products, the result the general one's to rounding.
+    pub mirror: usize,
+}
+
 /// A converged contact solution on the finest grid used.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Solution {
@@ -97,6 +109,8 @@ pub struct Solution {
     pub residual_tol: f64,
     /// Time spent in each phase.
     pub timings: Timings,
+    /// Products on the finest grid, and how many used the `y -> -y` symmetry.
+    pub products: Products,
     /// True when the punch does not touch (zero pressure, `P = 0`).
     pub no_contact: bool,
 }

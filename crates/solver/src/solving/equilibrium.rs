@@ -8,11 +8,11 @@
 use std::time::Instant;
 
 use crate::base::error::{Result, SolverError};
-use crate::geometry::grid::Grid;
+use crate::geometry::grid::{self, Grid};
 use crate::method::{auto, friction, newton, Attempt, Method, Problem, Scheme, Termination};
 use crate::model::scene::{Load, Scene};
 use crate::operator::Operator;
-use crate::report::solution::Timings;
+use crate::report::solution::{Products, Timings};
 use crate::solving::SolveOptions;
 
 /// Relative accuracy of `P` (and of the centre, relative to `eps`) under force control.
@@ -71,6 +71,8 @@ pub struct GridSolution {
     /// already applied to `force` (to `delta` under force control); `None`
     /// when it does not apply.
     pub rim_factor: Option<f64>,
+    /// The operator's products on this grid (all inner solves).
+    pub products: Products,
 }
 
 /// Start values carried from a coarser grid.
@@ -124,6 +126,19 @@ impl Inner<'_> {
             .collect()
     }
 
+    /// True when `g` and the base are even in y bit for bit (a centred
+    /// punch on a grid symmetric about `y = 0`) and `C` commutes with the mirror.
+    fn is_even(&self, g: &[f64]) -> bool {
+        let grid = self.op.grid();
+        let (nx, ny) = (grid.nx, grid.ny);
+        self.op.is_symmetric()
+            && grid::is_even_in_y(g, nx, ny)
+            && self
+                .mask
+                .as_deref()
+                .is_none_or(|m| grid::is_even_in_y(m, nx, ny))
+    }
+
     /// The discrete problem for right-hand side `g` on this grid.
     fn problem<'a>(&'a self, g: &'a [f64]) -> Problem<'a> {
         Problem {
@@ -139,6 +154,18 @@ impl Inner<'_> {
         let t = Instant::now();
         let g = self.gap(delta, gamma);
         let prob = self.problem(&g);
+        // A warm start carried from a coarser grid is even only to rounding:
+        // made even where the problem is, so the products keep the mirror path.
+        let mut even_start;
+        let q0 = match q0 {
+            Some(q) if self.is_even(&g) => {
+                let grid = self.op.grid();
+                even_start = q.to_vec();
+                grid::mirror_mean(&mut even_start, grid.nx, grid.ny);
+                Some(&even_start[..])
+            }
+            q => q,
+        };
         let run = if self.op.is_symmetric() {
             auto::solve
         } else {
@@ -553,5 +580,12 @@ pub fn solve_grid(
             total: 0.0,
         },
         rim_factor,
+        products: {
+            let (general, mirror) = inner.op.mirror_products();
+            Products {
+                total: general + mirror,
+                mirror,
+            }
+        },
     })
 }

@@ -400,6 +400,7 @@ impl History {
             kernel_tol: opts.kernel_tol(),
             residual_tol: opts.residual_tol(),
             timings,
+            products: sol.products,
         }
     }
 }
