@@ -37,6 +37,8 @@ struct Line<'a> {
     cr: &'a [f64],
     cr_prefix: &'a [f64],
     i: usize,
+    /// The top level's centre values `e . L[k_c]` then block sums `e . sum_k L[k]`.
+    top: &'a [f64],
 }
 
 /// The shared factors: Lagrange rows, block sums of them per level.
@@ -54,6 +56,9 @@ pub(super) struct Factors<'a> {
     cosines: Vec<f64>,
     /// `2 / (hi - lo)`: Chebyshev variable per unit radius.
     scale: f64,
+    /// The top level's centre rows `L[k_c]`, then its block sums, `[row][q]`
+    /// (one matrix product per line gives all of their values).
+    top: Vec<f64>,
 }
 
 impl<'a> Factors<'a> {
@@ -81,6 +86,13 @@ impl<'a> Factors<'a> {
                 cosines[j * n + q] = w * (PI * (j * (2 * q + 1)) as f64 / (2 * n) as f64).cos();
             }
         }
+        let nb = nx.div_ceil(TOP);
+        let mut top = vec![0.0; 2 * nb * n];
+        for b in 0..nb {
+            let kc = (b * TOP + ((b + 1) * TOP).min(nx) - 1) / 2;
+            top[b * n..(b + 1) * n].copy_from_slice(&lag[kc * n..(kc + 1) * n]);
+        }
+        top[nb * n..].copy_from_slice(&sums[0]);
         let lo = radii.iter().copied().fold(f64::INFINITY, f64::min);
         let hi = radii.iter().copied().fold(f64::NEG_INFINITY, f64::max);
         Factors {
@@ -92,6 +104,7 @@ impl<'a> Factors<'a> {
             sums,
             cosines,
             scale: 2.0 / (hi - lo),
+            top,
         }
     }
 
@@ -108,7 +121,12 @@ impl<'a> Factors<'a> {
                 .sum();
         }
         let kc = (k0 + k1 - 1) / 2;
-        let centre = h2 * dot(line.e, &self.lag[kc * n..(kc + 1) * n]);
+        let nb = line.top.len() / 2;
+        let centre = h2
+            * match level {
+                0 => line.top[b],
+                _ => dot(line.e, &self.lag[kc * n..(kc + 1) * n]),
+            };
         let reach = (self.radii[k0] - self.radii[kc])
             .abs()
             .max((self.radii[k1 - 1] - self.radii[kc]).abs());
@@ -131,7 +149,11 @@ impl<'a> Factors<'a> {
             } else {
                 (p[i - k0 + 1] - p[1]) + p[k1 - i]
             };
-            let star = h2 * dot(line.e, &self.sums[level][b * n..(b + 1) * n]);
+            let star = h2
+                * match level {
+                    0 => line.top[nb + b],
+                    _ => dot(line.e, &self.sums[level][b * n..(b + 1) * n]),
+                };
             return (cr_sum + star).abs();
         }
         // Children of the next level: blocks 2b and 2b + 1 (sizes halve).
@@ -144,23 +166,22 @@ impl<'a> Factors<'a> {
             }
     }
 
-    /// The sums of line `i` for every offset `m`, into `sums` (`ny`); `e`
-    /// and `coef` are `n * ny` scratch.
+    /// The sums of line `i` for every offset `m`, into `sums` (`ny`), with
+    /// the scratch of [`Factors::abs_sums`].
     fn line(
         &self,
         cr: &[f64],
         cr_prefix: &[f64],
         i: usize,
         sums: &mut [f64],
-        scratch: &mut (Vec<f64>, Vec<f64>),
+        scratch: &mut [Vec<f64>; 4],
     ) {
         let (n, nx, ny) = (self.n, self.radii.len(), sums.len());
-        let (e, coef) = scratch;
+        let [eq, e, coef, top] = scratch;
         // e[m][q] = sum_p L[i][p] D_m[p][q]: D_m[p][q] sits at (p n + q) ny + m,
         // so the product runs as (n ny) x ... with e laid out [q][m] first.
-        let mut eq = vec![0.0; n * ny];
         matmul(
-            MatMut::from_row_major_slice_mut(&mut eq, 1, n * ny),
+            MatMut::from_row_major_slice_mut(eq, 1, n * ny),
             Accum::Replace,
             MatRef::from_row_major_slice(&self.lag[i * n..(i + 1) * n], 1, n),
             MatRef::from_row_major_slice(self.d, n, n * ny),
@@ -181,6 +202,16 @@ impl<'a> Factors<'a> {
             1.0,
             faer::Par::Seq,
         );
+        // The top level's centre values and block sums: top[m][row].
+        let rows = self.top.len() / n;
+        matmul(
+            MatMut::from_row_major_slice_mut(top, ny, rows),
+            Accum::Replace,
+            MatRef::from_row_major_slice(e, ny, n),
+            MatRef::from_row_major_slice(&self.top, rows, n).transpose(),
+            1.0,
+            faer::Par::Seq,
+        );
         for (m, sum) in sums.iter_mut().enumerate() {
             let c = &coef[m * n..(m + 1) * n];
             let deriv: f64 = c
@@ -194,6 +225,7 @@ impl<'a> Factors<'a> {
                 cr: &cr[m * nx..(m + 1) * nx],
                 cr_prefix: &cr_prefix[m * (nx + 1)..(m + 1) * (nx + 1)],
                 i,
+                top: &top[m * rows..(m + 1) * rows],
             };
             *sum = (0..nx.div_ceil(TOP))
                 .map(|b| self.block(&line, 0, b, (b * TOP, ((b + 1) * TOP).min(nx))))
@@ -212,7 +244,10 @@ impl<'a> Factors<'a> {
             }
         }
         let mut out = vec![0.0; nx * ny];
-        let init = || (vec![0.0; n * ny], vec![0.0; n * ny]);
+        let init = || {
+            let top = vec![0.0; self.top.len() / n * ny];
+            [vec![0.0; n * ny], vec![0.0; n * ny], vec![0.0; n * ny], top]
+        };
         match par {
             Par::Seq => {
                 let mut w = init();

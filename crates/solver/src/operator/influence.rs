@@ -158,7 +158,7 @@ impl Operator {
             } else {
                 let (radii, dz) = Self::radii(scene, grid, 0.0);
                 let work = memory::working_bytes(nx, ny, scene.compliance > 0.0);
-                match Self::factored(&wedge, grid, (&radii, &dz), cache, par, work)? {
+                match Self::factored(&wedge, grid, (&radii, &dz), cache, par, (work, Some(&cr)))? {
                     Some(p) => Some(p),
                     None => {
                         let peak = Self::dense_need(&wedge, grid, (&radii, &dz), work);

@@ -85,7 +85,9 @@ impl Operator {
         }
         let (radii, dz) = Self::radii(scene, grid, shift.unwrap_or(0.0));
         if shift.is_none() {
-            if let Some(p) = Self::factored(&wedge, grid, (&radii, &dz), cache, Par::Rayon, work)? {
+            if let Some(p) =
+                Self::factored(&wedge, grid, (&radii, &dz), cache, Par::Rayon, (work, None))?
+            {
                 let n = p.degree().unwrap_or(usize::MAX);
                 let attempts = wedge.proxy_bytes_to(&radii, &dz, n).unwrap_or(0);
                 return Ok(half + p.bytes().max(attempts));
@@ -121,7 +123,7 @@ impl Operator {
         (radii, dz): (&[f64], &[f64]),
         cache: &KernelCache,
         par: Par,
-        work: usize,
+        (work, cr): (usize, Option<&[f64]>),
     ) -> Result<Option<Arc<KStarPart>>> {
         let (nx, ny) = (grid.nx, grid.ny);
         let Some(attempts) = wedge.proxy_bytes(radii, dz) else {
@@ -136,13 +138,15 @@ impl Operator {
                 return Ok(None);
             };
             let fy = Fft::new(2 * ny - 2);
-            Ok(Some(KStarPart::low_rank(
-                table,
-                &cr_table(grid),
-                grid,
-                &fy,
-                par,
-            )))
+            let own;
+            let cr = match cr {
+                Some(cr) => cr,
+                None => {
+                    own = cr_table(grid);
+                    &own
+                }
+            };
+            Ok(Some(KStarPart::low_rank(table, cr, grid, &fy, par)))
         })
     }
 
