@@ -132,23 +132,24 @@ def test_no_contact_is_valid_and_says_so():
 # not the one where the failure was noticed - and reads as a sentence.
 CAUSES = [
     # a load whose contact region needs more than the memory budget names the load
+    # (the budget counts the factored K_*, 16 doubles a node: S0 must be huge)
     (
         "force too large",
-        lambda: wc.solve(wc.Scene(force=1e6)),
+        lambda: wc.solve(wc.Scene(force=1e12)),
         ValueError,
-        "invalid force = 1000000",
+        "invalid force = 1000000000000",
     ),
     (
         "force too large, half-space, h",
-        lambda: wc.solve(wc.Scene(force=1e6, lam=INF), h=0.125),
+        lambda: wc.solve(wc.Scene(force=1e12, lam=INF), h=0.125),
         ValueError,
         "invalid force",
     ),
     (
         "delta too large, half-space",
-        lambda: wc.solve(wc.Scene(delta=1e4, lam=INF)),
+        lambda: wc.solve(wc.Scene(delta=1e8, lam=INF)),
         ValueError,
-        "invalid delta = 10000",
+        "invalid delta = 100000000",
     ),
     # ... and shows the curvature that makes S0 long
     ("b0 tiny", lambda: wc.solve(wc.Scene(b0=1e-12, lam=INF)), ValueError, "b0 = 0.000000000001"),
@@ -162,8 +163,8 @@ CAUSES = [
         "invalid P = 1e14 N: must be small enough for the contact to fit the memory budget",
     ),
     # a rectangle too large even on its coarsest grid names eps
-    ("eps too large", lambda: wc.solve(wc.Scene(eps=1e4, lam=INF)), ValueError, "invalid eps"),
-    ("eps too large, h", lambda: wc.solve(wc.Scene(eps=1e4, lam=INF), h=0.125), ValueError, "eps"),
+    ("eps too large", lambda: wc.solve(wc.Scene(eps=1e6, lam=INF)), ValueError, "invalid eps"),
+    ("eps too large, h", lambda: wc.solve(wc.Scene(eps=1e6, lam=INF), h=0.125), ValueError, "eps"),
     # a given h too small names h
     ("h too small", lambda: solve(h=1.0 / 4096), ValueError, "invalid h: grid of"),
     # a coated flat punch with tol: what is not available, why, what to pass

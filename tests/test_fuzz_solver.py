@@ -394,7 +394,7 @@ def run_case(kw: Dict[str, Any], opts: Dict[str, Any]) -> str:
     opts={"h": 0.25},
 )
 # a load too large for the memory budget (issue 19 item 6)
-@example(kw={"force": 1e6}, opts={})
+@example(kw={"force": 1e12}, opts={})
 def test_solve_returns_a_checked_solution_or_a_typed_error(kw, opts):
     run_case(kw, opts)
 
@@ -403,9 +403,9 @@ def test_solve_returns_a_checked_solution_or_a_typed_error(kw, opts):
 # explicit cases: each must give its typed error naming its cause.
 REGRESSIONS = [
     # a load too large for the memory budget names the load, not h/tol
-    ({"force": 1e6}, {}, ValueError, "invalid force = 1000000"),
-    ({"force": 1e6, "lam": math.inf}, {"h": 0.125}, ValueError, "invalid force"),
-    ({"delta": 1e4, "lam": math.inf}, {}, ValueError, "invalid delta"),
+    ({"force": 1e12}, {}, ValueError, "invalid force = 1000000000000"),
+    ({"force": 1e12, "lam": math.inf}, {"h": 0.125}, ValueError, "invalid force"),
+    ({"delta": 1e8, "lam": math.inf}, {}, ValueError, "invalid delta"),
     ({"b0": 1e-12, "lam": math.inf}, {}, ValueError, "b0 = 0.000000000001"),
 ]
 

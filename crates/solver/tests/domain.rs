@@ -111,6 +111,48 @@ fn force_control_follows_s0_of_the_solved_indentation() {
     assert!(matches!(err, SolverError::Domain { .. }), "{err}");
 }
 
+/// A small force-controlled contact: the coarse grids' `delta` is several
+/// times the limit's (the contact is a cell or two wide there), so the
+/// finest grid's rectangle must follow the last solve's `S0`, not the union
+/// of every grid's. Before, the refinement to `tol = 0.1` ended on a
+/// 2519 x 2592 grid (0.077 wide) around a contact 0.0016 wide, and a fixed
+/// `h = 1/2048` started on the paper's `S` (2 million nodes, 13 s).
+#[test]
+fn a_small_forced_contact_gets_a_small_rectangle() {
+    let mut s = Scene::table1(Face::Sliding, 0.3);
+    s.lam = f64::INFINITY;
+    s.load = Load::Force {
+        force: 1e-12,
+        center: None,
+    };
+    // The scene the fuzzing found (tests/test_fuzz_solver.py), rounded.
+    s.punch = Some(wedgecontact_solver::Profile::Cone {
+        slope: 0.1708,
+        x0: -0.2873,
+        y0: 0.0,
+    });
+    (s.nu, s.compliance, s.beta) = (-0.999, 0.0794, 0.5005);
+    let tol = SolveOptions {
+        tol: 0.1,
+        domain: Domain::Auto,
+        ..Default::default()
+    };
+    for opts in [tol, at(1.0 / 2048.0, Domain::Auto)] {
+        let sol = solve(&s, &opts).unwrap();
+        assert!(strictly_inside(&sol));
+        let (nx, ny) = (sol.x.len(), sol.y.len());
+        let contact = sol.pressure.iter().filter(|&&q| q > 0.0).count();
+        // A disc of `contact` cells is sqrt(4 contact / pi) cells across;
+        // the rectangle holds S0 with a margin, not many times more.
+        let across = (4.0 * contact as f64 / std::f64::consts::PI).sqrt();
+        assert!(contact > 4, "{contact}");
+        assert!(
+            (nx.max(ny) as f64) < 3.0 * across + 8.0,
+            "{nx} x {ny} nodes around a contact {across:.1} cells across"
+        );
+    }
+}
+
 #[test]
 fn a_contact_reaching_the_edge_is_an_error_naming_it() {
     // the punch centre 0.6 from the edge, pressed deep: S0 reaches x = -1.15

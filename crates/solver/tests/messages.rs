@@ -35,13 +35,16 @@ fn invalid(
 #[test]
 fn a_load_too_large_for_the_budget_names_the_load() {
     // Was "grid of 2562661786 nodes needs 443423.2 GiB" under the name h/tol.
+    // The budget counts the operator's real form (a factored K_*, 16 doubles
+    // a node), so the load must make S0 far larger than the paper's for the
+    // grid to overflow it.
     for (scene, opts) in [
-        (force(1e6), SolveOptions::default()),
-        (force(1e6), at(0.125)),
+        (force(1e12), SolveOptions::default()),
+        (force(1e12), at(0.125)),
         (
             Scene {
                 lam: f64::INFINITY,
-                ..force(1e6)
+                ..force(1e12)
             },
             SolveOptions::default(),
         ),
@@ -49,7 +52,7 @@ fn a_load_too_large_for_the_budget_names_the_load() {
         let (name, m) = invalid(solve(&scene, &opts));
         assert_eq!(name, "force", "{m}");
         assert!(
-            m.contains("invalid force = 1000000") && m.contains("memory budget"),
+            m.contains("invalid force = 1000000000000") && m.contains("memory budget"),
             "{m}"
         );
         assert!(!m.contains("h/tol"), "{m}");
@@ -58,7 +61,7 @@ fn a_load_too_large_for_the_budget_names_the_load() {
     (s.lam, s.load) = (
         f64::INFINITY,
         Load::Displacement {
-            delta: 1e4,
+            delta: 1e8,
             gamma: 0.0,
         },
     );
@@ -81,7 +84,7 @@ fn too_large_a_grid_names_h_or_eps() {
     ));
     // eps's fault: not even the coarsest grid fits.
     let mut wide = s.clone();
-    (wide.eps, wide.lam) = (1e4, f64::INFINITY);
+    (wide.eps, wide.lam) = (1e6, f64::INFINITY);
     for opts in [SolveOptions::default(), at(0.125)] {
         let (name, m) = invalid(solve(&wide, &opts));
         assert_eq!(name, "eps", "{m}");

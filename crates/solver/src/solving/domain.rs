@@ -15,8 +15,14 @@
 //!   (`K q` can be negative near a clamped face; `S0` is unbounded when
 //!   `A0 <= 0` or `B0 <= 0`), and the refinement starts again. Under force
 //!   control `delta` (and `gamma`) are unknowns, so `S0` is known only after
-//!   a solve: start on `S`, then hold `S0` of every grid's solved load so
-//!   far (with a 3 % margin), and start again when a grid did not hold it. The side
+//!   a solve: start on `S` (at a fixed `h`, on the `S0` of a scout solve on
+//!   the coarsest grid), then follow `S0` of the last grid's solved load
+//!   (with a 3 % margin) and of every load a grid was once found not to
+//!   hold, and start again when a grid did not hold it. Following the last
+//!   load, not every load so far, lets the rectangle shrink as `delta`
+//!   converges: a coarse grid's `delta` can be many times the limit's (a
+//!   contact one cell wide), and its `S0` would otherwise set the finest
+//!   grid's rectangle. The side
 //!   nearest the edge stops at the last node inside the wedge (`x > -lam`);
 //!   a contact reaching it is a [`SolverError::Domain`] naming the edge.
 //! - [`Domain::Fixed`] (the paper's `S`) and [`Domain::Given`]: exactly that
@@ -31,7 +37,7 @@ use crate::geometry::punch::Profile;
 use crate::model::scene::{Load, Scene};
 use crate::operator::Operator;
 use crate::report::solution::Solution;
-use crate::solving::equilibrium::GridSolution;
+use crate::solving::equilibrium::{solve_grid, GridSolution};
 use crate::solving::refine;
 use crate::solving::SolveOptions;
 
@@ -468,10 +474,16 @@ fn auto(
             y_half: r.y_half + dy,
         }
     };
-    // The region the grids must hold: S0 (under force control, of every
-    // solve so far) and what the contact was seen to need beyond it.
+    // The region the grids must hold: S0 (under force control, of the last
+    // solve and of every load once found missing) and what the contact was
+    // seen to need beyond it.
     let s0 = Cell::new(start);
-    let guess = Cell::new(force);
+    let missed: Cell<Option<Rectangle>> = Cell::new(None);
+    if force && opts.h.is_some() {
+        if let Some(r) = scout(scene, opts, &a) {
+            s0.set(widen(r));
+        }
+    }
     let beyond: Cell<Option<Rectangle>> = Cell::new(None);
     let region = || beyond.get().map_or(s0.get(), |b| b.union(&s0.get()));
     for _ in 0..MAX_PASSES {
@@ -487,14 +499,10 @@ fn auto(
                 let (rect, h) = (gs.grid.rect, gs.grid.h);
                 let need = a.s0(gs.delta, gs.gamma);
                 if force {
-                    // The start (the paper's S) was a guess: replace it once,
-                    // then only grow, so that the passes end.
+                    // Follow this load's S0; keep what a grid once missed,
+                    // so that the passes end.
                     let w = widen(need);
-                    s0.set(if guess.replace(false) {
-                        w
-                    } else {
-                        s0.get().union(&w)
-                    });
+                    s0.set(missed.get().map_or(w, |m| m.union(&w)));
                 }
                 let t = touched(gs);
                 if t.x_lo || t.x_hi || t.y {
@@ -505,6 +513,10 @@ fn auto(
                     let mut need = need;
                     need.x_lo = need.x_lo.max(a.edge_lo(h));
                     again = !rect.contains(&need);
+                    if again && force {
+                        let w = widen(need);
+                        missed.set(Some(missed.get().map_or(w, |m| m.union(&w))));
+                    }
                 }
                 if again {
                     Err(SolverError::Interrupted) // a marker: the loop below re-solves
@@ -529,6 +541,21 @@ fn auto(
              {MAX_PASSES} enlargements (last {rect}): is S0 = {{g > 0}} bounded (a0, b0 > 0)?"
         ),
     })
+}
+
+/// `S0` of the load solved on the coarsest grid of the paper's `S`, where a
+/// force-controlled solve at a fixed fine `h` would otherwise start: the
+/// finest grid's rectangle then fits the load instead of `S` (a small contact
+/// solved at `h = 1/2048` took 13 s on `S`). `None` when the scout is no
+/// coarser than `h` or does not solve: the solve then starts on `S`.
+fn scout(scene: &Scene, opts: &SolveOptions, a: &Auto) -> Option<Rectangle> {
+    let h0 = refine::coarsest_h(scene.eps).ok()?;
+    if opts.h.is_some_and(|h| h * 4.0 >= h0) {
+        return None;
+    }
+    let grid = Grid::on(&a.snap(a.fallback, h0), h0).ok()?;
+    let gs = solve_grid(scene, &grid, opts, None).ok()?;
+    Some(a.s0(gs.delta, gs.gamma))
 }
 
 #[cfg(test)]
