@@ -77,7 +77,7 @@ def scaling_section(out: str, quick: bool, prog: _Progress) -> Dict[str, Any]:
                     "assembly": sol.timings["kernel"] + sol.timings["assembly"],
                     "kernel": sol.timings["kernel"],
                     "iteration": sol.timings["iteration"],
-                    "estimate_mib": operator_bytes(sol.x.size, sol.y.size) / 2**20,
+                    "estimate_mib": operator_bytes(sc, h) / 2**20,
                     "peak_rss_mib": rss,
                 }
             )
