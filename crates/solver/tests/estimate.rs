@@ -260,3 +260,37 @@ fn force_control_estimates_the_error_of_delta() {
     assert_eq!(sol.levels.last().unwrap().1, sol.delta);
     assert!(actual <= 3e-4 && sol.error_estimate >= actual && sol.error_estimate < 3e-4);
 }
+
+/// The grids a `tol` is predicted to need are checked against the memory
+/// budget without being built: after a solve the options' cache holds the
+/// `K_*` part of every grid solved and of none finer. (Building them took
+/// 95 of the 101 s of Table 1's bare sliding row at `tol = 1e-5`.)
+#[test]
+fn predicted_grids_are_not_built() {
+    use wedgecontact_solver::{grid::Grid, operator::Operator, Domain};
+    let scene = Scene::table1(Face::Sliding, 0.0);
+    let opts = SolveOptions {
+        tol: 1e-4,
+        domain: Domain::Fixed,
+        ..Default::default()
+    };
+    let sol = solve(&scene, &opts).unwrap();
+    let held = |h: f64| {
+        let grid = Grid::new(scene.eps, h).unwrap();
+        Operator::cached_part_bytes(&scene, &grid, sol.kernel_tol, &opts.cache).unwrap()
+    };
+    for &(h, _) in &sol.levels {
+        assert!(
+            held(h) > 0,
+            "the part of h = {h}, solved, is not in the cache"
+        );
+    }
+    for k in 1..=3 {
+        let finer = sol.h / f64::from(1 << k);
+        assert_eq!(
+            held(finer),
+            0,
+            "the part of h = {finer}, never solved, was built"
+        );
+    }
+}

@@ -164,6 +164,42 @@ impl Operator {
         Err(Self::refusal(scene, grid, kernel_tol, cache, bytes))
     }
 
+    /// [`Operator::check_fits`] building nothing, for a grid the refinement
+    /// only considers: where the radial proxy may hold it is assumed to (its
+    /// attempts counted, or the dense form where that is smaller), so the
+    /// bytes are at most what the grid needs and a grid refused here does not
+    /// fit. One accepted is checked exactly ([`Operator::check_fits`]) before
+    /// it is solved. (Building the factored part of every grid a `tol`
+    /// predicted took 95 of the 101 s of Table 1's bare sliding row at
+    /// `tol = 1e-5`.)
+    pub fn may_fit(scene: &Scene, grid: &Grid, kernel_tol: f64, cache: &KernelCache) -> Result<()> {
+        let (nx, ny) = (grid.nx, grid.ny);
+        let work = memory::working_bytes(nx, ny, scene.compliance > 0.0);
+        let half = memory::cr_bytes(nx, ny, true) + work;
+        let bytes = if scene.is_half_space() {
+            half
+        } else {
+            let wedge = cache.wedge(scene, kernel_tol)?;
+            if wedge.is_zero() {
+                half
+            } else {
+                let (radii, dz) = Self::radii(scene, grid, 0.0);
+                let dense = Self::dense_need(&wedge, grid, (&radii, &dz), work);
+                wedge
+                    .proxy_bytes(&radii, &dz)
+                    .map_or(dense, |a| dense.min(half.saturating_add(a)))
+            }
+        };
+        if bytes <= memory::MEMORY_BUDGET {
+            return Ok(());
+        }
+        Err(SolverError::TooLarge {
+            nodes: grid.len(),
+            bytes,
+            budget: memory::MEMORY_BUDGET,
+        })
+    }
+
     /// The error of a solve needing `bytes`, above the budget.
     pub(super) fn refusal(
         scene: &Scene,

@@ -412,8 +412,14 @@ impl History {
 /// a few grids), and it assumes
 /// the fastest of theory's order, the order of the last two differences and
 /// that of the last two estimates: never a rate the measured sequence beats.
+///
+/// `grid_for` checks the next grid exactly (building its `K_*` part, which
+/// that grid's solve then takes from the cache); `may_fit` checks the target
+/// grid building nothing ([`Operator::may_fit`]): the refinement may never
+/// reach it.
 fn unreachable(
     grid_for: &dyn Fn(f64) -> Result<Grid>,
+    may_fit: &dyn Fn(f64) -> Result<Grid>,
     h: f64,
     hist: &History,
     kind: Kind,
@@ -442,7 +448,7 @@ fn unreachable(
     let order = kind.theory_order().max(hist.theory).max(measured);
     let j = halvings_needed(est.error, tol, order);
     let target = h / f64::from(j).exp2();
-    match grid_for(target) {
+    match may_fit(target) {
         Ok(_) => None,
         Err(e) => Some(format!(
             "even falling like h^{order:.2} (the fastest of theory's order and the measured \
@@ -546,6 +552,11 @@ pub fn run_from(
         Operator::check_fits(scene, &grid, opts.kernel_tol(), &opts.cache)?;
         Ok(grid)
     };
+    let considered = |h: f64| -> Result<Grid> {
+        let grid = grid_for(h)?;
+        Operator::may_fit(scene, &grid, opts.kernel_tol(), &opts.cache)?;
+        Ok(grid)
+    };
     let grid_for: &dyn Fn(f64) -> Result<Grid> = &checked;
     let kind = Kind::of(scene);
     let mut hist = History {
@@ -617,7 +628,7 @@ pub fn run_from(
                 });
             }
             None => {
-                if let Some(reason) = unreachable(grid_for, h, &hist, kind, opts.tol) {
+                if let Some(reason) = unreachable(grid_for, &considered, h, &hist, kind, opts.tol) {
                     return Err(SolverError::Unreachable {
                         tol: opts.tol,
                         reason,
