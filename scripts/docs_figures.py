@@ -13,6 +13,7 @@ that a script writes:
 - ``docs/study/scale_large.json`` ``python3 scripts/bench_scale.py large --max-k 2048``
 - ``docs/study/bessel_batch.json`` ``python3 scripts/bench_bessel.py --json docs/study/bessel_batch.json``
 - ``docs/study/friction.json``  ``python -m wedgecontact.study.friction_sections --out docs/study``
+- ``docs/study/table1_tol.json`` ``python3 scripts/bench_table1.py --tol 1e-5``
 
 ``python3 scripts/docs_figures.py`` prints every figure; ``--update-readme`` rewrites
 the README's marked values from the files (run it after regenerating one).
@@ -148,6 +149,21 @@ def _scale_large() -> Dict[str, str]:
     return out
 
 
+def _table1_tol() -> Dict[str, str]:
+    d = _load("table1_tol.json")
+    runs = d["runs"]
+    rows = runs[-1]["rows"]
+    bare = [r for r in rows if r["compliance"] == 0.0]
+    return {
+        "table1_tol": f"{d['tol']:.0e}",
+        "table1_tol_s": g3(d["median_wall"]),
+        "table1_tol_runs": str(len(runs)),
+        "table1_tol_load": ", ".join(f"{r['load_before']:.1f}" for r in runs),
+        "table1_tol_worst": f"{max(r['error_estimate'] for r in rows):.1e}",
+        "table1_tol_bare_h": frac(min(r["h"] for r in bare)),
+    }
+
+
 def _dp(row: Dict[str, Any]) -> float:
     """Relative difference of our P from the paper's."""
     return float(row["force"] / row["paper_force"] - 1.0)
@@ -219,6 +235,7 @@ SOURCES: List[Callable[[], Dict[str, str]]] = [
     _scale,
     _scale_large,
     _table1,
+    _table1_tol,
     _friction,
     _sources,
 ]
