@@ -379,7 +379,7 @@ mod tests {
             .map(|j| 0.5 * (lo + hi) + 0.5 * (hi - lo) * theta(j).cos())
             .collect();
         let weight = |j: usize| {
-            if j % 2 == 0 {
+            if j.is_multiple_of(2) {
                 theta(j).sin()
             } else {
                 -theta(j).sin()
