@@ -37,6 +37,13 @@ Writes ``OUT/scale_large.json``, ``OUT/scale_large.md`` and
 ``OUT/scale_chart.png`` (time and memory against N with an ``N log N``
 line); ``--from-json`` re-renders.
 
+``pair --base DIR``: the bare clamped scene at ``h = 1/--k`` (default
+1024) as in ``large``, alternating this checkout's build and the package
+under ``DIR`` (put first on ``PYTHONPATH``: e.g. a copy of an older
+``python/`` with its built ``_core``), ``--repeat`` runs each. Writes
+``OUT/scale_pair.json`` and ``OUT/scale_pair.md``: the medians, their ratio
+(the speed-up, measured under the same load) and whether ``P`` is the same.
+
 ``threads``: ``wedgecontact.table1()`` (tol 1e-4) in child processes with
 ``RAYON_NUM_THREADS=1`` and ``=2``, alternating, ``--repeat`` runs each;
 prints the median wall times, their ratio, and whether every number of the
@@ -456,6 +463,58 @@ def threads(repeat: int) -> None:
         sys.exit(1)
 
 
+def pair(base: str, k: int, repeat: int, out: str) -> None:
+    """This build against the one under ``base`` at h = 1/k, alternating."""
+    runs: Dict[str, List[Dict[str, Any]]] = {"this": [], "base": []}
+    for _ in range(repeat):
+        for name, env in (("base", {"PYTHONPATH": base}), ("this", {})):
+            load0 = os.getloadavg()[0]
+            r = child(CHILD_LARGE, ["clamped", str(k), "0.0"], env)
+            r["load"] = [load0, os.getloadavg()[0]]
+            runs[name].append(r)
+            print(
+                f"{name:5} h=1/{k} wall {r['wall']:.2f} s peak {r['peak_mib']:.0f} MiB "
+                f"P {r['force']:.12g} load {r['load'][0]:.1f}-{r['load'][1]:.1f}",
+                file=sys.stderr,
+            )
+    med = {n: statistics.median(r["wall"] for r in rs) for n, rs in runs.items()}
+    mib = {n: statistics.median(r["peak_mib"] for r in rs) for n, rs in runs.items()}
+    loads = [x for rs in runs.values() for r in rs for x in r["load"]]
+    d = {
+        "k": k,
+        "repeat": repeat,
+        "base": base,
+        "runs": runs,
+        "wall": med,
+        "peak_mib": mib,
+        "speedup": med["base"] / med["this"],
+        "load": [min(loads), max(loads)],
+        "force": {n: [r["force"] for r in rs] for n, rs in runs.items()},
+    }
+    os.makedirs(out, exist_ok=True)
+    with open(os.path.join(out, "scale_pair.json"), "w") as f:
+        json.dump(d, f, indent=1)
+    dp = abs(d["force"]["this"][0] / d["force"]["base"][0] - 1.0)
+
+    def walls(rs: List[Dict[str, Any]]) -> str:
+        return ", ".join(f"{r['wall']:.2f}" for r in rs)
+
+    with open(os.path.join(out, "scale_pair.md"), "w") as f:
+        f.write(
+            f"# This build against an older one, same run\n\n"
+            f"`python3 scripts/bench_scale.py pair --base {base} --k {k} --repeat {repeat}`: "
+            f"the bare clamped Table 1 scene at h = 1/{k} on the paper's rectangle, fresh "
+            f"processes, alternating. Load average {d['load'][0]:.1f}-{d['load'][1]:.1f} "
+            f"(2 cores).\n\n"
+            f"| build | median wall (s) | runs (s) | peak (MiB) |\n|---|---:|---|---:|\n"
+            + "".join(
+                f"| {n} | {med[n]:.2f} | {walls(runs[n])} | {mib[n]:.0f} |\n"
+                for n in ("base", "this")
+            )
+            + f"\nSpeed-up {d['speedup']:.2f}x; `P` differs by {dp:.1e} (relative).\n"
+        )
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     sub = ap.add_subparsers(dest="cmd", required=True)
@@ -470,6 +529,11 @@ def main() -> None:
     g.add_argument("--repeat", type=int, default=3)
     g.add_argument("--out", default=os.path.join("docs", "study"))
     g.add_argument("--from-json", help="re-render OUT from a scale_large.json")
+    pa = sub.add_parser("pair")
+    pa.add_argument("--base", required=True, help="directory put first on PYTHONPATH")
+    pa.add_argument("--k", type=int, default=1024)
+    pa.add_argument("--repeat", type=int, default=2)
+    pa.add_argument("--out", default=os.path.join("docs", "study"))
     t = sub.add_parser("threads")
     t.add_argument("--repeat", type=int, default=3)
     args = ap.parse_args()
@@ -488,6 +552,8 @@ def main() -> None:
             large(args.max_k, args.repeat, args.out)
     elif args.cmd == "edge":
         edge(1.0 / args.k)
+    elif args.cmd == "pair":
+        pair(args.base, args.k, args.repeat, args.out)
     else:
         threads(args.repeat)
 

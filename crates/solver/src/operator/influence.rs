@@ -82,10 +82,13 @@ impl std::ops::Deref for Counts {
 /// so reused buffers give the bits of fresh ones.
 #[derive(Default)]
 struct Buffers {
-    cols: Vec<C64>,
+    /// The column spectra `[k][f]` (re, im interleaved), then the products
+    /// along x `[f][re | im][i]`: one buffer, as the first is dead before
+    /// the second is written (the five doubles per node of
+    /// [`memory::WORK_DOUBLES`]'s product).
+    cy: Vec<f64>,
     sre: Vec<f64>,
     sim: Vec<f64>,
-    yr: Vec<f64>,
     lines: Vec<f64>,
 }
 
@@ -359,30 +362,31 @@ impl Operator {
         let par = par.for_work(nx * ny * (dense + 100));
         let mut b = self.buffers.take(Buffers::default);
         let Buffers {
-            cols,
+            cy,
             sre,
             sim,
-            yr,
             lines,
         } = &mut b;
         // Spectra of the columns x = x_k along y, [k][f] ...
-        cols.resize(nx * ny, C64::default());
-        chunks_fft(par, &self.fy, cols, ny, |w, k, s| {
+        cy.resize(2 * nx * ny, 0.0);
+        chunks_fft(par, &self.fy, cy, 2 * ny, |w, k, s| {
             w.x.fill(0.0);
             for j in 0..ny {
                 w.x[j] = q[j * nx + k];
             }
             self.fy.forward(w);
-            s.copy_from_slice(&w.spec);
+            for (s, c) in s.chunks_exact_mut(2).zip(&w.spec) {
+                (s[0], s[1]) = (c.re, c.im);
+            }
         });
         // ... stored frequency-major, [f][k], for contiguous products.
         sre.resize(ny * nx, 0.0);
         sim.resize(ny * nx, 0.0);
         for k in 0..nx {
             for f in 0..ny {
-                let c = cols[k * ny + f];
-                sre[f * nx + k] = c.re;
-                sim[f * nx + k] = c.im;
+                let c = 2 * (k * ny + f);
+                sre[f * nx + k] = cy[c];
+                sim[f * nx + k] = cy[c + 1];
             }
         }
         if even {
@@ -416,7 +420,7 @@ impl Operator {
         // Columns of q that vanish have zero spectra: the sums skip them in
         // whole lanes of four ([`dot2`]), adding only exact zeros less.
         let (klo, khi) = lanes(nx, |k| (0..ny).any(|j| q[j * nx + k] != 0.0));
-        yr.resize(if dense.is_none() { ny * 2 * nx } else { 0 }, 0.0);
+        let yr = &mut cy[..if dense.is_none() { ny * 2 * nx } else { 0 }];
         let (sre, sim) = (&*sre, &*sim);
         chunks_fft(par, &self.fx, yr, 2 * nx, |w, f, out| {
             let c = &self.cr_hat[f * nx..(f + 1) * nx];

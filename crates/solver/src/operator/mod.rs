@@ -31,7 +31,7 @@
 //! With friction (issue 23) `C + s mu F`, `F` the tangential-load kernel's
 //! part (`friction.rs`): not symmetric; `C` alone is [`Operator::without_friction`].
 //!
-//! Files: [`Operator`] (`influence.rs`), the bytes it needs (`need.rs`), the `K_*` part (`kstar.rs`), the friction part (`friction.rs`), the
+//! Files: [`Operator`] (`influence.rs`), the bytes it needs (`need.rs`), the `K_*` part (`kstar.rs`) and its row sums (`abs_sums.rs`), the friction part (`friction.rs`), the
 //! cache of `K_*` parts and wedges ([`cache`]), the FFTs and parallel loops
 //! (`fft.rs`). Above the scene, below the methods.
 
