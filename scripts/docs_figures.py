@@ -11,6 +11,7 @@ that a script writes:
 - ``docs/study/scale.json``     ``python3 scripts/bench_scale.py scale --max-k 256``
 - ``docs/study/table1.json``    ``wedgecontact table1 --json > docs/study/table1.json``
 - ``docs/study/scale_large.json`` ``python3 scripts/bench_scale.py large --max-k 2048``
+- ``docs/study/scale_pair.json`` ``python3 scripts/bench_scale.py pair --base DIR --k 1024``
 - ``docs/study/bessel_batch.json`` ``python3 scripts/bench_bessel.py --json docs/study/bessel_batch.json``
 - ``docs/study/friction.json``  ``python -m wedgecontact.study.friction_sections --out docs/study``
 - ``docs/study/table1_tol.json`` ``python3 scripts/bench_table1.py --tol 1e-5``
@@ -149,6 +150,17 @@ def _scale_large() -> Dict[str, str]:
     return out
 
 
+def _scale_pair() -> Dict[str, str]:
+    d = _load("scale_pair.json")
+    return {
+        "pair_k": str(d["k"]),
+        "pair_this_s": g3(d["wall"]["this"]),
+        "pair_base_s": g3(d["wall"]["base"]),
+        "pair_speedup": f"{d['speedup']:.1f}",
+        "pair_load": f"{d['load'][0]:.1f}-{d['load'][1]:.1f}",
+    }
+
+
 def _table1_tol() -> Dict[str, str]:
     d = _load("table1_tol.json")
     runs = d["runs"]
@@ -234,6 +246,7 @@ SOURCES: List[Callable[[], Dict[str, str]]] = [
     _bessel_batch,
     _scale,
     _scale_large,
+    _scale_pair,
     _table1,
     _table1_tol,
     _friction,

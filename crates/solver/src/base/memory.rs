@@ -13,7 +13,8 @@ pub const MEMORY_BUDGET: usize = 4 << 30;
 /// the problem's `g`, the active-set state (`q`, `C q`, the direction `t`),
 /// one step's gap `u`, the preconditioned gradient and its input, `C t`, and
 /// inside a product the frequency-major spectra (real and imaginary parts),
-/// the products along x (`yr`, two) and the lines back along y; the warm
+/// the products along x (`yr`, two, sharing the column spectra's buffer)
+/// and the lines back along y (held between products too, for reuse); the warm
 /// start and the preconditioner's symbol. Counted from the code, and
 /// checked against peak RSS (`tests/test_memory.py`: within 2 % at `h =
 /// 1/512` and `1/1024` on Table 1's rectangle).
