@@ -33,8 +33,9 @@
 //! loop), ~600 ns in the band (two thirds in the node loop).
 //!
 //! Node loop: 8 independent partial sums over the nodes with the
-//! branch-free `exp`/`cos` of `vmath.rs` (~2 ulp each), compiled for
-//! AVX-512F / AVX2 / SSE2 and chosen at run time (same bits on each); libm
+//! branch-free `exp`/`cos` of `vmath.rs` (~2 ulp each; the Horner steps,
+//! also of the series for `ch s - 1`, `sh s - s`, fused), compiled for
+//! AVX-512F + FMA / AVX2 + FMA / SSE2 and chosen at run time (same bits on each); libm
 //! only where the phase could exceed `vmath::COS_MAX` (far outside the domain).
 //! About 7 ns per node with AVX-512 against 26 ns with libm. The nodes go
 //! in one pass of blocks of 8: a block below `s = 1` takes the series for
@@ -153,7 +154,8 @@ const LANES: usize = 8;
 #[inline(always)]
 fn cm1_shm_small(s: f64) -> (f64, f64) {
     let t = s * s;
-    let horner = |coef: &[f64]| coef.iter().rev().fold(0.0, |acc, &c| c + t * acc);
+    // Fused steps (see `vmath::simd_fn!`).
+    let horner = |coef: &[f64]| coef.iter().rev().fold(0.0_f64, |acc, &c| acc.mul_add(t, c));
     (t * horner(&CM1), s * t * horner(&SHM))
 }
 

@@ -11,7 +11,8 @@
 //! `x = k ln 2 + r`, `k = round(x / ln 2)` by the `1.5 * 2^52` rounding trick,
 //! `r = (x - k L1) - k L2` with fdlibm's split `ln 2 = L1 + L2` (`L1` has 32
 //! trailing zero bits, so `k L1` and the first difference are exact for
-//! `|k| <= 1023`), `|r| <= 0.3466`; `e^r = 1 + r (1 + r p(r))` with `p` a
+//! `|k| <= 1023`), `|r| <= 0.3466`; `e^r = 1 + r (1 + r p(r))` (fused
+//! multiply-adds, as every Horner step here) with `p` a
 //! degree-9 Chebyshev fit (approximation error ~0.02 ulp; the degree-13
 //! Taylor polynomial it replaced cost two more steps), in Horner form, then
 //! `2^k` by building the exponent bits. Error: <= ~2 ulp (two roundings in
@@ -39,9 +40,15 @@
 /// compiled for the widest vector unit the CPU has (AVX-512F, else AVX2, else
 /// the baseline SSE2), chosen at run time by `std`'s cached detection. The
 /// body should be a loop of the `#[inline(always)]` functions of this module:
-/// they are inlined and vectorised at that width. No fused multiply-add is
-/// enabled and each lane does the same operations in the same order, so every
-/// width returns the same bits (tested in `line.rs`).
+/// they are inlined and vectorised at that width. The wide variants also
+/// enable FMA (taken only where the CPU has it): the polynomials of this
+/// module are written with `f64::mul_add`, one rounding per Horner step, which
+/// the baseline build computes by the (slower, software) correctly rounded
+/// `fma` with the same result; nothing else is fused (Rust never contracts
+/// `a * b + c` by itself). Each lane does the same operations in the same
+/// order, so every width returns the same bits (tested in `line.rs` and
+/// `saddle.rs`). FMA cut the instructions of the line rule's node loop by
+/// ~20 % (callgrind on the `bench_bessel.py` batch).
 macro_rules! simd_fn {
     ($(#[$m:meta])* fn $name:ident($($a:ident: $t:ty),* $(,)?) -> $r:ty $body:block) => {
         $(#[$m])*
@@ -50,20 +57,21 @@ macro_rules! simd_fn {
             fn body($($a: $t),*) -> $r $body
             #[cfg(target_arch = "x86_64")]
             {
-                #[target_feature(enable = "avx512f")]
+                #[target_feature(enable = "avx512f,fma")]
                 unsafe fn avx512($($a: $t),*) -> $r {
                     body($($a),*)
                 }
-                #[target_feature(enable = "avx2")]
+                #[target_feature(enable = "avx2,fma")]
                 unsafe fn avx2($($a: $t),*) -> $r {
                     body($($a),*)
                 }
-                if std::arch::is_x86_feature_detected!("avx512f") {
-                    // SAFETY: the CPU supports AVX-512F (checked just above).
+                let fma = std::arch::is_x86_feature_detected!("fma");
+                if fma && std::arch::is_x86_feature_detected!("avx512f") {
+                    // SAFETY: the CPU supports AVX-512F and FMA (checked just above).
                     return unsafe { avx512($($a),*) };
                 }
-                if std::arch::is_x86_feature_detected!("avx2") {
-                    // SAFETY: the CPU supports AVX2 (checked just above).
+                if fma && std::arch::is_x86_feature_detected!("avx2") {
+                    // SAFETY: the CPU supports AVX2 and FMA (checked just above).
                     return unsafe { avx2($($a),*) };
                 }
             }
@@ -109,9 +117,9 @@ pub(crate) fn exp(x: f64) -> f64 {
     let r = (x - kf * LN2_HI) - kf * LN2_LO;
     let mut p = EXP_C[0];
     for &c in &EXP_C[1..] {
-        p = p * r + c;
+        p = p.mul_add(r, c);
     }
-    let er = 1.0 + r * (1.0 + r * p);
+    let er = r.mul_add(r.mul_add(p, 1.0), 1.0);
     er * f64::from_bits(((k + 1023) as u64) << 52)
 }
 
@@ -171,14 +179,14 @@ pub(crate) fn sin_cos(y: f64) -> (f64, f64) {
     let z = r * r;
     let mut pc = COS_C[0];
     for &c in &COS_C[1..] {
-        pc = pc * z + c;
+        pc = pc.mul_add(z, c);
     }
     let mut ps = SIN_C[0];
     for &c in &SIN_C[1..] {
-        ps = ps * z + c;
+        ps = ps.mul_add(z, c);
     }
-    let c = 1.0 + z * pc;
-    let s = r + r * (z * ps);
+    let c = z.mul_add(pc, 1.0);
+    let s = r.mul_add(z * ps, r);
     let odd = (n & 1).wrapping_neg(); // all ones when n is odd
     let sv = (c.to_bits() & odd) | (s.to_bits() & !odd);
     let cv = (s.to_bits() & odd) | (c.to_bits() & !odd);
