@@ -163,6 +163,43 @@ fn serial_and_parallel_batches_are_identical() {
     assert!(k_imag_batch(&nu[..3], &x[..2], false, Par::Seq).is_err());
 }
 
+/// A grid that repeats each `nu` along `x` (as `scripts/bench_bessel.py`'s
+/// batch and the wedge kernel's tables do): the batch forms the factors of
+/// `nu` alone once per run of equal `nu`, and must still give every value the
+/// bits of a single call (series, line, band and saddle points, `nu` below
+/// and above the series' switch at 10, runs split between threads).
+#[test]
+fn grid_batches_match_single_calls() {
+    let (mut nu, mut x) = (Vec::new(), Vec::new());
+    for i in 0..48 {
+        for j in 0..60 {
+            nu.push(if i % 7 == 3 {
+                0.0
+            } else {
+                0.37 + 1.25 * i as f64
+            });
+            x.push(if j < 20 {
+                0.01 * 1.26f64.powi(j)
+            } else {
+                1.5 * (j - 19) as f64
+            });
+        }
+    }
+    for scaled in [false, true] {
+        let a = k_imag_batch(&nu, &x, scaled, Par::Seq).unwrap();
+        let b = k_imag_batch(&nu, &x, scaled, Par::Rayon).unwrap();
+        for i in 0..nu.len() {
+            let single = if scaled {
+                k_imag_scaled(nu[i], x[i]).unwrap()
+            } else {
+                k_imag(nu[i], x[i]).unwrap()
+            };
+            assert_eq!(a[i].to_bits(), single.to_bits(), "nu={} x={}", nu[i], x[i]);
+            assert_eq!(b[i].to_bits(), single.to_bits(), "nu={} x={}", nu[i], x[i]);
+        }
+    }
+}
+
 /// Inside the domain every point is accepted; outside, the checked functions
 /// fail naming the parameter, and the unchecked hot path stays finite.
 #[test]

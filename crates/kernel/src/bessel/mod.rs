@@ -26,7 +26,7 @@
 //! the saddle rule 4 % and ~1/5. [`k_imag_batch`] shares a batch between
 //! threads by an estimate of these costs
 //! ([`par::fill_weighted_slices`](crate::par::fill_weighted_slices)),
-//! serially when small; within a piece the series points go four at a time
+//! serially when small; within a piece the series points go eight at a time
 //! through the lock-step term loop of `series.rs` (same bits as one at a time).
 //!
 //! `dd.rs` holds the double-double helpers for the large phases/exponents;
@@ -224,7 +224,8 @@ fn unscale_factor(nu: f64) -> f64 {
 /// Values `lo..lo + out.len()` of [`k_imag_batch`] (inputs already checked):
 /// the series points are queued and evaluated [`series::LANES`] at a time by
 /// [`series::ks_series_lanes`] (same bits as one at a time), the others one
-/// by one; `e^{-pi nu/2}` is formed once per run of equal `nu`.
+/// by one; `e^{-pi nu/2}` and the series' factors of `nu` alone
+/// ([`series::nu_part`]) are formed once per run of equal `nu`.
 fn fill_piece(nu: &[f64], x: &[f64], scaled: bool, lo: usize, out: &mut [f64]) {
     const L: usize = series::LANES;
     // The factor e^{-pi nu/2} of the last nu (a grid repeats nu along x).
@@ -239,15 +240,21 @@ fn fill_piece(nu: &[f64], x: &[f64], scaled: bool, lo: usize, out: &mut [f64]) {
         last.1 * ks
     };
     let (mut qi, mut qn, mut qx) = ([0usize; L], [0.0; L], [0.0; L]);
+    // The series' factors of the last nu (arg Gamma: nine atan at nu < 10).
+    let mut part = (f64::NAN, series::nu_part(0.0));
+    let mut qp = [part.1; L];
     let mut len = 0;
     for i in 0..out.len() {
         let (n, v) = (nu[lo + i].abs(), x[lo + i]);
         let r = region(n, v);
         if r == Region::Series {
-            (qi[len], qn[len], qx[len]) = (i, n, v);
+            if n != part.0 {
+                part = (n, series::nu_part(n));
+            }
+            (qi[len], qn[len], qx[len], qp[len]) = (i, n, v, part.1);
             len += 1;
             if len == L {
-                let ks = series::ks_series_lanes(&qn, &qx);
+                let ks = series::ks_series_lanes(&qn, &qx, &qp);
                 for j in 0..L {
                     out[qi[j]] = value(qn[j], ks[j]);
                 }
@@ -260,9 +267,9 @@ fn fill_piece(nu: &[f64], x: &[f64], scaled: bool, lo: usize, out: &mut [f64]) {
     if len > 0 {
         // Pad with copies of the first queued point (their values are dropped).
         for j in len..L {
-            (qn[j], qx[j]) = (qn[0], qx[0]);
+            (qn[j], qx[j], qp[j]) = (qn[0], qx[0], qp[0]);
         }
-        let ks = series::ks_series_lanes(&qn, &qx);
+        let ks = series::ks_series_lanes(&qn, &qx, &qp);
         for j in 0..len {
             out[qi[j]] = value(qn[j], ks[j]);
         }

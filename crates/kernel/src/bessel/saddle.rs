@@ -27,7 +27,9 @@
 //! 1. [`seed_path`]: a continuation from `tau = 0`
 //!    (`w ~ e^{i pi/4} sqrt(2/X) tau`) to every third node only (the
 //!    anchors, step `3h`): third-order Taylor predictor, one evaluation of `H`
-//!    (libm `exp`, `sin_cos`), one Chebyshev step (cubic), to ~1e-10; the
+//!    (`vmath`'s branch-free `exp`, `sin_cos`, inlined: 17 % fewer
+//!    instructions in the region than with libm calls), one Chebyshev step
+//!    (cubic), to ~1e-10; the
 //!    two nodes between two anchors by septic Hermite interpolation of
 //!    `w, w', w'', w'''` (<= 1.6e-7 relative on 92 615 points of the region).
 //!    The directions `tau > 0`, `tau < 0` are two latency-bound chains
@@ -166,15 +168,16 @@ const NODES_STACK: usize = 48;
 const NODES_REGION: usize = 40;
 
 /// `[H, H', H'', H''']` at `w` to ~1e-12 relative, for the continuation:
-/// libm `exp` and `sin_cos` only, and `sh w - w` without its series (the
+/// `vmath`'s `exp` and `sin_cos` only, and `sh w - w` without its series (the
 /// cancellation costs at most ~1e-11 at the smallest `|w|` of a first node;
 /// [`refine`] evaluates to full accuracy).
 #[inline(always)]
 fn h_derivs_quick(w: C, big_x: f64, nu: f64) -> [C; 4] {
-    let e = (0.5 * w.re).exp();
+    // The branch-free vmath functions, inlined (no libm calls in the chain).
+    let e = vmath::exp(0.5 * w.re);
     let ei = 1.0 / e;
     let (sa, ca) = (0.5 * (e - ei), 0.5 * (e + ei));
-    let (sb, cb) = (0.5 * w.im).sin_cos();
+    let (sb, cb) = vmath::sin_cos(0.5 * w.im);
     let sh2 = C::new(sa * cb, ca * sb); // sh(w/2)
     let ch2 = C::new(ca * cb, sa * sb); // ch(w/2)
     let sh = sh2.mul(ch2).scale(2.0);
@@ -204,7 +207,7 @@ fn h_derivs_quick(w: C, big_x: f64, nu: f64) -> [C; 4] {
 /// Taylor (the fourth derivative of `H` is `H''`). The two directions are
 /// independent chains advanced in lock step: each is latency-bound, and the
 /// CPU overlaps them.
-#[inline]
+#[inline(always)]
 #[allow(clippy::too_many_arguments)]
 fn seed_path(
     h: f64,
@@ -475,21 +478,24 @@ fn refine_newton(wr: &[f64], wi: &[f64], tau: &[f64], big_x: f64, nu: f64) -> C 
     acc
 }
 
-/// `Int_R e^{-tau^2} w'(tau) dtau` by the trapezoid rule of step `h` on
-/// `|tau| <= 3 na h`, with `flat` scratch for `3 m` values (`m >= 6 na`, a
-/// multiple of [`LANES`]).
-fn path_integral(h: f64, na: usize, big_x: f64, nu: f64, w1: C, flat: &mut [f64]) -> C {
-    let m = flat.len() / 3;
-    let (wr, rest) = flat.split_at_mut(m);
-    let (wi, tau) = rest.split_at_mut(m);
-    seed_path(h, na, big_x, nu, w1, wr, wi, tau);
-    for _ in 0..3 {
-        let (sr, si, worst) = refine(wr, wi, tau, big_x, nu);
-        if worst <= STEP_TOL {
-            return w1.add(C::new(sr, si)).scale(h);
+vmath::simd_fn! {
+    /// `Int_R e^{-tau^2} w'(tau) dtau` by the trapezoid rule of step `h` on
+    /// `|tau| <= 3 na h`, with `flat` scratch for `3 m` values (`m >= 6 na`, a
+    /// multiple of [`LANES`]). Dispatched like [`refine`], so that the
+    /// chain's `vmath` functions are compiled with FMA where the CPU has it.
+    fn path_integral(h: f64, na: usize, big_x: f64, nu: f64, w1: C, flat: &mut [f64]) -> C {
+        let m = flat.len() / 3;
+        let (wr, rest) = flat.split_at_mut(m);
+        let (wi, tau) = rest.split_at_mut(m);
+        seed_path(h, na, big_x, nu, w1, wr, wi, tau);
+        for _ in 0..3 {
+            let (sr, si, worst) = refine(wr, wi, tau, big_x, nu);
+            if worst <= STEP_TOL {
+                return w1.add(C::new(sr, si)).scale(h);
+            }
         }
+        w1.add(refine_newton(wr, wi, tau, big_x, nu)).scale(h)
     }
-    w1.add(refine_newton(wr, wi, tau, big_x, nu)).scale(h)
 }
 
 /// `e^{pi nu/2} K_{i nu}(x)` by the saddle-point integral (see module docs).

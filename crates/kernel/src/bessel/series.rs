@@ -25,10 +25,14 @@
 //! measured <= 7e-15 (worst at `5 < nu < 10`, `x` small).
 //! Cost: ~165 ns per value on the `scripts/bench_bessel.py` grid, about half
 //! in the term loop and a quarter in the double-double `ln` (`dd.rs`). In a
-//! batch the term loops of four points run in lock step, vectorised
+//! batch the term loops of eight points run in lock step, vectorised
 //! ([`ks_series_lanes`]; each lane stops where the scalar loop stops, so the
-//! bits are the same): ~5 % less time on the series points of the batch, the
-//! rest being the phase (`finish`: double-double `ln`, `sin_cos`, `arg Gamma`).
+//! bits are the same; one AVX-512 register, or two independent AVX2 chains),
+//! the rest being the phase (`finish`: double-double `ln`, `sin_cos`); the
+//! factors of `nu` alone ([`nu_part`]: `arg Gamma`, nine `atan` at `nu < 10`,
+//! or its Stirling sum, and the prefactor) are formed once per run of equal
+//! `nu` in a batch (callgrind: 8 % fewer instructions on the series points of
+//! the `bench_bessel.py` batch, whose grid repeats each `nu` 500 times).
 //! Sources: DLMF 10.25.2, 10.27.4, 10.45, 5.11.1 (Stirling), 5.4.3.
 
 use super::dd::{Dd, LN2, QUARTER_PI};
@@ -80,20 +84,25 @@ fn arg_gamma_over_nu(nu: f64) -> f64 {
 /// `e^{pi nu/2} K_{i nu}(x)` by the power series (see module docs).
 pub(crate) fn ks_series(nu: f64, x: f64) -> f64 {
     let (sre, su) = terms(nu, x);
-    finish(nu, x, sre, su)
+    finish(nu, x, sre, su, &nu_part(nu))
 }
 
 /// `e^{pi nu/2} K_{i nu}(x)` at `LANES` points at once: the term loops run in
 /// lock step (independent recurrences, so the CPU overlaps their latency;
 /// vectorised), each lane stopping exactly where [`ks_series`] stops, so every
-/// value has the same bits as [`ks_series`]'s.
-pub(crate) fn ks_series_lanes(nu: &[f64; LANES], x: &[f64; LANES]) -> [f64; LANES] {
+/// value has the same bits as [`ks_series`]'s. `parts[j]` is
+/// [`nu_part`]`(nu[j])`, formed by the caller (once per run of equal `nu`).
+pub(crate) fn ks_series_lanes(
+    nu: &[f64; LANES],
+    x: &[f64; LANES],
+    parts: &[NuPart; LANES],
+) -> [f64; LANES] {
     let (sre, su) = terms_lanes(nu, x);
-    std::array::from_fn(|j| finish(nu[j], x[j], sre[j], su[j]))
+    std::array::from_fn(|j| finish(nu[j], x[j], sre[j], su[j], &parts[j]))
 }
 
 /// Points evaluated together by [`ks_series_lanes`].
-pub(crate) const LANES: usize = 4;
+pub(crate) const LANES: usize = 8;
 
 /// Stopping rule of the term loop after term `k` (`re + i nu u`, sums `sre`,
 /// `su`): terms decreasing and negligible (`u` alone matters at `nu ~ 0`).
@@ -171,12 +180,53 @@ vmath::simd_fn! {
     }
 }
 
+/// The factors of the series' value that depend on `nu` alone (a batch that
+/// repeats `nu` along `x` forms them once per run of equal `nu`).
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct NuPart {
+    /// `arg Gamma(1 + i nu) / nu` for `nu < 10`, else the Stirling sum `st`
+    /// of `arg Gamma(1 + i nu) = nu ln nu - nu + pi/4 + st`.
+    g: f64,
+    /// `sqrt(2 pi nu / (1 - e^{-2 pi nu}))` (1 at `nu = 0`).
+    pref: f64,
+}
+
+/// [`NuPart`] at `nu`.
+#[inline]
+pub(crate) fn nu_part(nu: f64) -> NuPart {
+    let g = if nu < 10.0 {
+        arg_gamma_over_nu(nu)
+    } else {
+        let mut st = 0.0;
+        let inv = 1.0 / nu;
+        let inv2 = inv * inv;
+        let mut p = inv;
+        let mut sign = -1.0;
+        for &b in STIRLING.iter() {
+            st += sign * b * p;
+            p *= inv2;
+            sign = -sign;
+        }
+        st
+    };
+    let pref = if nu == 0.0 {
+        1.0
+    } else if nu > 6.0 {
+        // 1 - e^{-2 pi nu} rounds to 1: the same bits without expm1.
+        (2.0 * std::f64::consts::PI * nu).sqrt()
+    } else {
+        let a = 2.0 * std::f64::consts::PI * nu;
+        (a / -(-a).exp_m1()).sqrt()
+    };
+    NuPart { g, pref }
+}
+
 /// The series' value from its sum `S = sre + i nu su` (the phase part).
 #[inline]
-fn finish(nu: f64, x: f64, sre: f64, su: f64) -> f64 {
+fn finish(nu: f64, x: f64, sre: f64, su: f64, part: &NuPart) -> f64 {
     // Phase theta and sin(theta)/nu, cos(theta).
     let (sin_over_nu, cos_t) = if nu < 10.0 {
-        let g = arg_gamma_over_nu(nu);
+        let g = part.g;
         let l = (x.ln() - std::f64::consts::LN_2) - g;
         let theta = nu * l;
         if theta.abs() < 0.125 {
@@ -192,16 +242,7 @@ fn finish(nu: f64, x: f64, sre: f64, su: f64) -> f64 {
             (s / nu, c)
         }
     } else {
-        let mut st = 0.0;
-        let inv = 1.0 / nu;
-        let inv2 = inv * inv;
-        let mut p = inv;
-        let mut sign = -1.0;
-        for &b in STIRLING.iter() {
-            st += sign * b * p;
-            p *= inv2;
-            sign = -sign;
-        }
+        let st = part.g;
         // arg Gamma(1 + i nu) = nu ln nu - nu + pi/4 + st.
         let ratio = 0.5 * x / nu;
         let l = if ratio > 1e-300 {
@@ -213,14 +254,5 @@ fn finish(nu: f64, x: f64, sre: f64, su: f64) -> f64 {
         let (c, s) = t.cos_sin();
         (s / nu, c)
     };
-    let pref = if nu == 0.0 {
-        1.0
-    } else if nu > 6.0 {
-        // 1 - e^{-2 pi nu} rounds to 1: the same bits without expm1.
-        (2.0 * std::f64::consts::PI * nu).sqrt()
-    } else {
-        let a = 2.0 * std::f64::consts::PI * nu;
-        (a / -(-a).exp_m1()).sqrt()
-    };
-    -pref * (sin_over_nu * sre + cos_t * su)
+    -part.pref * (sin_over_nu * sre + cos_t * su)
 }
