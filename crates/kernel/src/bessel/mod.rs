@@ -318,7 +318,7 @@ pub fn k_imag_scaled(nu: f64, x: f64) -> Result<f64> {
 /// fails on the first point outside the domain of [`k_imag`].
 ///
 /// `Par::Seq` and `Par::Rayon` return identical numbers (each value is
-/// [`k_imag_scaled_unchecked`]'s, the series points evaluated four at a time
+/// [`k_imag_scaled_unchecked`]'s, the series points evaluated eight at a time
 /// with the same operations per point). With `Par::Rayon` the points are split
 /// between threads by their estimated cost (a batch of expensive points,
 /// such as the saddle region at large `nu`, is spread too), and a batch
