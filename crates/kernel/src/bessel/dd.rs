@@ -310,6 +310,13 @@ impl Dd {
             };
             return t.ln() - LN2.mul_f64(600.0);
         }
+        self.ln_normal()
+    }
+
+    /// [`Dd::ln`] for a normal positive `hi` (no checks, no branches: a loop
+    /// of calls vectorises).
+    #[inline(always)]
+    pub(crate) fn ln_normal(self) -> Dd {
         // self = 2^e m, m in [1, 2) (exact scaling); the top 7 bits of m pick
         // r_j ~ 1/m, so ln m = -ln r_j + log1p(u) with u = m r_j - 1 exact in
         // double-double (|u| <= 1/128), its first term in double-double and
@@ -337,6 +344,14 @@ impl Dd {
         if k == 0.0 {
             return self;
         }
+        self - TWO_PI.mul_f64(k)
+    }
+
+    /// [`Dd::rem_2pi`] without its shortcut at `k = 0` (branch-free).
+    #[inline(always)]
+    pub(crate) fn rem_2pi_unbranched(self) -> Dd {
+        const MAGIC: f64 = 6_755_399_441_055_744.0;
+        let k = (self.hi / TWO_PI.hi + MAGIC) - MAGIC;
         self - TWO_PI.mul_f64(k)
     }
 

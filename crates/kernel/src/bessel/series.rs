@@ -28,7 +28,13 @@
 //! batch the term loops of eight points run in lock step, vectorised
 //! ([`ks_series_lanes`]; each lane stops where the scalar loop stops, so the
 //! bits are the same; one AVX-512 register, or two independent AVX2 chains),
-//! the rest being the phase (`finish`: double-double `ln`, `sin_cos`); the
+//! the rest being the phase. For `nu >= 10` (and `x / (2 nu) > 1e-300`) the
+//! phase is branch-free ([`finish_big`]: double-double `ln` without its
+//! checks, reduction mod `2 pi`, `vmath`'s `sin_cos` without fused steps,
+//! ~1 ulp against libm's 0.5, far below the `~1e-16 |theta|` of the phase
+//! itself), so the eight lanes' phases run as one vector loop with the same
+//! bits as a single call (callgrind: 37 % fewer instructions on the series
+//! points of the batch); the
 //! factors of `nu` alone ([`nu_part`]: `arg Gamma`, nine `atan` at `nu < 10`,
 //! or its Stirling sum, and the prefactor) are formed once per run of equal
 //! `nu` in a batch (callgrind: 8 % fewer instructions on the series points of
@@ -98,7 +104,49 @@ pub(crate) fn ks_series_lanes(
     parts: &[NuPart; LANES],
 ) -> [f64; LANES] {
     let (sre, su) = terms_lanes(nu, x);
-    std::array::from_fn(|j| finish(nu[j], x[j], sre[j], su[j], &parts[j]))
+    finish_lanes(nu, x, &sre, &su, parts)
+}
+
+vmath::simd_fn! {
+    /// [`finish`] of each lane; where every lane takes [`finish_big`] (the
+    /// common case), one loop over the lanes, vectorised.
+    fn finish_lanes(
+        nu: &[f64; LANES],
+        x: &[f64; LANES],
+        sre: &[f64; LANES],
+        su: &[f64; LANES],
+        parts: &[NuPart; LANES],
+    ) -> [f64; LANES] {
+        if (0..LANES).all(|j| is_big(nu[j], x[j])) {
+            let mut out = [0.0; LANES];
+            for j in 0..LANES {
+                out[j] = finish_big(nu[j], x[j], sre[j], su[j], parts[j].g, parts[j].pref);
+            }
+            out
+        } else {
+            std::array::from_fn(|j| finish(nu[j], x[j], sre[j], su[j], &parts[j]))
+        }
+    }
+}
+
+/// Whether [`finish`] takes [`finish_big`] at `(nu, x)`.
+#[inline(always)]
+fn is_big(nu: f64, x: f64) -> bool {
+    nu >= 10.0 && 0.5 * x / nu > 1e-300
+}
+
+/// [`finish`] for `nu >= 10`, `x / (2 nu) > 1e-300`: branch-free and without
+/// fused operations, so that a loop over lanes vectorises and gives the bits
+/// of a scalar call. `arg Gamma(1 + i nu) = nu ln nu - nu + pi/4 + st`, so
+/// `theta = nu ln(x / (2 nu)) + nu - pi/4 - st`.
+#[inline(always)]
+fn finish_big(nu: f64, x: f64, sre: f64, su: f64, st: f64, pref: f64) -> f64 {
+    let l = Dd::from_f64(0.5 * x).div_f64(nu).ln_normal();
+    let t = (l.mul_f64(nu).add_f64(nu) - QUARTER_PI).add_f64(-st);
+    let r = t.rem_2pi_unbranched();
+    let (s, c) = vmath::sin_cos_unfused(r.hi);
+    let (c, s) = (c - s * r.lo, s + c * r.lo);
+    -pref * ((s / nu) * sre + c * su)
 }
 
 /// Points evaluated together by [`ks_series_lanes`].
@@ -224,6 +272,9 @@ pub(crate) fn nu_part(nu: f64) -> NuPart {
 /// The series' value from its sum `S = sre + i nu su` (the phase part).
 #[inline]
 fn finish(nu: f64, x: f64, sre: f64, su: f64, part: &NuPart) -> f64 {
+    if is_big(nu, x) {
+        return finish_big(nu, x, sre, su, part.g, part.pref);
+    }
     // Phase theta and sin(theta)/nu, cos(theta).
     let (sin_over_nu, cos_t) = if nu < 10.0 {
         let g = part.g;
@@ -243,13 +294,9 @@ fn finish(nu: f64, x: f64, sre: f64, su: f64, part: &NuPart) -> f64 {
         }
     } else {
         let st = part.g;
-        // arg Gamma(1 + i nu) = nu ln nu - nu + pi/4 + st.
-        let ratio = 0.5 * x / nu;
-        let l = if ratio > 1e-300 {
-            Dd::from_f64(0.5 * x).div_f64(nu).ln()
-        } else {
-            Dd::from_f64(x).ln() - LN2 - Dd::from_f64(nu).ln()
-        };
+        // arg Gamma(1 + i nu) = nu ln nu - nu + pi/4 + st; x / (2 nu) <= 1e-300
+        // here (else `finish_big`).
+        let l = Dd::from_f64(x).ln() - LN2 - Dd::from_f64(nu).ln();
         let t = (l.mul_f64(nu).add_f64(nu) - QUARTER_PI).add_f64(-st);
         let (c, s) = t.cos_sin();
         (s / nu, c)

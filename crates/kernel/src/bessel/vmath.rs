@@ -172,6 +172,29 @@ pub(crate) fn cos(y: f64) -> f64 {
 /// `s = sin r`, `c = cos r`.
 #[inline(always)]
 pub(crate) fn sin_cos(y: f64) -> (f64, f64) {
+    sin_cos_with::<true>(y)
+}
+
+/// [`sin_cos`] without fused multiply-adds: the same bits in a vectorised
+/// loop and in a scalar call of the baseline build (the series' phase, whose
+/// single calls are not dispatched).
+#[inline(always)]
+pub(crate) fn sin_cos_unfused(y: f64) -> (f64, f64) {
+    sin_cos_with::<false>(y)
+}
+
+/// `a b + c`, fused or not.
+#[inline(always)]
+fn madd<const FUSED: bool>(a: f64, b: f64, c: f64) -> f64 {
+    if FUSED {
+        a.mul_add(b, c)
+    } else {
+        a * b + c
+    }
+}
+
+#[inline(always)]
+fn sin_cos_with<const FUSED: bool>(y: f64) -> (f64, f64) {
     let t = y * TWO_OVER_PI + MAGIC;
     let nf = t - MAGIC;
     let n = t.to_bits().wrapping_sub(MAGIC.to_bits());
@@ -179,14 +202,14 @@ pub(crate) fn sin_cos(y: f64) -> (f64, f64) {
     let z = r * r;
     let mut pc = COS_C[0];
     for &c in &COS_C[1..] {
-        pc = pc.mul_add(z, c);
+        pc = madd::<FUSED>(pc, z, c);
     }
     let mut ps = SIN_C[0];
     for &c in &SIN_C[1..] {
-        ps = ps.mul_add(z, c);
+        ps = madd::<FUSED>(ps, z, c);
     }
-    let c = z.mul_add(pc, 1.0);
-    let s = r.mul_add(z * ps, r);
+    let c = madd::<FUSED>(z, pc, 1.0);
+    let s = madd::<FUSED>(r, z * ps, r);
     let odd = (n & 1).wrapping_neg(); // all ones when n is odd
     let sv = (c.to_bits() & odd) | (s.to_bits() & !odd);
     let cv = (s.to_bits() & odd) | (c.to_bits() & !odd);
