@@ -115,12 +115,14 @@ pub(crate) fn ks_line(nu: f64, x: f64, eps: f64) -> f64 {
     let e0 = big_e.hi;
     let d = (8.8 / p.sqrt()).min(0.9 * eps);
     // G(d) = max E(eps -+ d) - E(eps) = p (1 - cos d) + |nu d - q sin d|.
-    let (sd, cd) = d.sin_cos();
+    // Only the step depends on it: vmath's (inlined, no libm call; unfused,
+    // since this scalar code is not dispatched).
+    let (sd, cd) = vmath::sin_cos_unfused(d);
     let g = (p * (1.0 - cd) + (nu * d - q * sd).abs()).max(0.0);
     let h = 2.0 * std::f64::consts::PI * d / (39.0 + g);
     let ch_max = 1.0 + (40.0 + e0.max(0.0)) / p;
     let s_max = ch_max.acosh();
-    let n = (s_max / h).ceil() as usize;
+    let n = vmath::ceil_usize(s_max / h);
     // Nodes 1..=k_small have s < 1 (series for ch - 1, sh - s).
     let mut k_small = ((1.0 / h) as usize).min(n);
     while k_small > 0 && k_small as f64 * h >= 1.0 {

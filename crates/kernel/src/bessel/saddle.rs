@@ -503,7 +503,7 @@ pub(crate) fn ks_saddle(nu: f64, x: f64) -> f64 {
     let (phi, big_x) = phase(nu, x);
     let h = (0.16 * phi.hi.sqrt()).min(0.5);
     // Anchors every third node, the last at |tau| >= 6.3.
-    let na = (6.3 / (3.0 * h)).ceil() as usize;
+    let na = vmath::ceil_usize(6.3 / (3.0 * h));
     let s = (2.0 / big_x).sqrt() * std::f64::consts::FRAC_1_SQRT_2;
     let w1 = C::new(s, s); // e^{i pi/4} sqrt(2/X)
     let m = (6 * na).div_ceil(LANES) * LANES;

@@ -123,6 +123,14 @@ pub(crate) fn exp(x: f64) -> f64 {
     er * f64::from_bits(((k + 1023) as u64) << 52)
 }
 
+/// `ceil(v)` as a `usize` for `0 <= v < 2^52` (0 for NaN), as
+/// `v.ceil() as usize` but without the libm call `ceil` is without SSE4.1.
+#[inline(always)]
+pub(crate) fn ceil_usize(v: f64) -> usize {
+    let n = v as usize;
+    n + usize::from((n as f64) < v)
+}
+
 /// Largest `|y|` for which [`cos`] is accurate (see the module docs).
 pub(crate) const COS_MAX: f64 = 524_288.0;
 
@@ -236,6 +244,22 @@ mod tests {
             worst = worst.max((got - want).abs() / ulp);
         }
         worst
+    }
+
+    #[test]
+    fn ceil_usize_is_ceil() {
+        for v in [
+            0.0,
+            0.3,
+            1.0,
+            1.0 + f64::EPSILON,
+            7.999_999_999,
+            8.0,
+            12345.5,
+            f64::NAN,
+        ] {
+            assert_eq!(ceil_usize(v), v.ceil() as usize, "{v}");
+        }
     }
 
     #[test]
