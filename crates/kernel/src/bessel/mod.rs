@@ -19,19 +19,27 @@
 //! | `x >= nu`, `x > 1` | trapezoid on the line through the saddle, `eps = max(acos(nu/x), nu^{-1/3})` | `line.rs` |
 //!
 //! Cost per value, one thread of the 2-core test machine, mean over the
-//! 576 points of `scripts/bench_bessel.py` (`benches/bessel.rs`): series
-//! ~165 ns, line ~340 ns, band ~600 ns, saddle ~3 us. On its 200 000-point
-//! batch (`examples/bessel_profile.rs`) the series serves 50 % of the points
-//! and ~1/3 of the time, the line rule 39 % and ~1/3, the band 7 % and ~1/10,
-//! the saddle rule 4 % and ~1/5. [`k_imag_batch`] shares a batch between
+//! 576 points of `scripts/bench_bessel.py` (`benches/bessel.rs`), before the
+//! changes below: series ~165 ns, line ~340 ns, band ~600 ns, saddle ~3 us.
+//! On its 200 000-point batch (`examples/bessel_profile.rs`) the series
+//! serves 50 % of the points, the line rule 39 %, the band 7 %, the saddle
+//! rule 4 % (~1/4 of the time). Instructions per region on that batch
+//! (callgrind, AVX2 path, without the grid's construction), before -> now:
+//! series 104 -> 54 M (its phase vectorised across lanes, `nu` factors
+//! formed once per run of equal `nu`), line 188 -> 162 M and band 70 -> 60 M
+//! (fused Horner steps in the node loop), saddle 125 -> 100 M (the seed
+//! chain on `vmath`); one-thread CPU time of the batch 1.41x lower (median,
+//! same run, load ~7). [`k_imag_batch`] shares a batch between
 //! threads by an estimate of these costs
 //! ([`par::fill_weighted_slices`](crate::par::fill_weighted_slices)),
 //! serially when small; within a piece the series points go eight at a time
-//! through the lock-step term loop of `series.rs` (same bits as one at a time).
+//! through the lock-step term loop and phase of `series.rs` (same bits as one
+//! at a time).
 //!
 //! `dd.rs` holds the double-double helpers for the large phases/exponents;
 //! `vmath.rs` the branch-free `exp`/`cos`/`sin_cos` of the line rules' and
-//! the saddle rule's node loops, run at the CPU's vector width. The
+//! the saddle rule's node loops, run at the CPU's vector width (with FMA
+//! where the CPU has it, same bits on every width). The
 //! band/saddle threshold `Phi = 5` is set by cost (the band rule is ~2.8x
 //! cheaper: 0.66 vs 1.8 us per value near `Phi = 5`) within accuracy: the
 //! two rules differ by <= 2.7e-15 of the envelope for `Phi` in [3, 5),
