@@ -16,7 +16,10 @@ x < nu (oscillatory region) and x > nu. Timings per value:
 * wedgecontact, the batch: one call on the same kind of grid with
   ``--batch-nu x --batch-x`` points (default 400 x 500 = 200 000, all threads),
   total time / points, median over --repeat calls; its ratio is python-flint's
-  median per value above (same run) over it. ``--batch-nu 0`` skips it.
+  median per value above (same run) over it. Also the same calls' CPU time
+  per value (``time.process_time``, all threads summed: the work, which on a
+  loaded machine is the steadier figure; on an idle one with T threads the
+  wall time approaches it over T). ``--batch-nu 0`` skips it.
 
 ``--json OUT`` also writes the rows, the batch and the machine's load average
 (``os.getloadavg``, before and after) to OUT (docs/study/bessel_batch.json is
@@ -117,15 +120,20 @@ def mpmath_k(n: float, v: float) -> float:
 
 
 def batch_time(n_nu: int, n_x: int, repeat: int):
-    """Median time per value of one vectorised call on grid(n_nu, n_x), all threads."""
+    """Median time per value of one vectorised call on grid(n_nu, n_x), all threads.
+
+    Also the median CPU time per value of the same calls (``time.process_time``,
+    summed over the threads: the work, which other jobs on a loaded machine
+    disturb less than the wall time)."""
     nu, x = grid(n_nu, n_x)
     wc.bessel_k_imag(nu, x)  # warm-up (thread pool)
-    times = []
+    times, cpu = [], []
     for _ in range(repeat):
-        t0 = CLOCK()
+        t0, c0 = CLOCK(), time.process_time()
         wc.bessel_k_imag(nu, x)
         times.append((CLOCK() - t0) / nu.size)
-    return nu.size, statistics.median(times), min(times)
+        cpu.append((time.process_time() - c0) / nu.size)
+    return nu.size, statistics.median(times), min(times), statistics.median(cpu)
 
 
 def measure(n_nu: int, n_x: int, repeat: int):
@@ -197,11 +205,15 @@ def main() -> None:
         print(f"| {name} | {med * 1e6:.3g} us | {med / ours:.3g}x | {emax:.2e} | {emed:.2e} |")
     flint_t = rows[3][1]
     if batch is not None:
-        bn, bmed, bbest = batch
+        bn, bmed, bbest, bcpu = batch
         print(
             f"| wedgecontact, batch of {bn} points (all threads) | {bmed * 1e6:.3g} us "
             f"(best {bbest * 1e6:.3g}) | python-flint / batch: {flint_t / bmed:.0f}x "
             f"(over the best call: {flint_t / bbest:.0f}x) | | |"
+        )
+        print(
+            f"| the same calls' CPU time (all threads summed) | {bcpu * 1e6:.3g} us "
+            f"| python-flint / CPU time: {flint_t / bcpu:.0f}x | | |"
         )
     print()
     print(f"Load average (1, 5, 15 min): before {load_before}, after {load_after}.")
@@ -233,6 +245,8 @@ def main() -> None:
                 "best_seconds_per_value": batch[2],
                 "flint_ratio": flint_t / batch[1],
                 "flint_ratio_best": flint_t / batch[2],
+                "cpu_seconds_per_value": batch[3],
+                "flint_ratio_cpu": flint_t / batch[3],
             }
         with open(args.json, "w", encoding="utf-8") as fh:
             json.dump(out, fh, indent=1)

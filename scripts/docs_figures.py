@@ -109,6 +109,9 @@ def _bessel_batch() -> Dict[str, str]:
         "bessel_batch_best_us": g3(b["best_seconds_per_value"] * 1e6),
         "bessel_batch_flint_ratio_best": f"{b['flint_ratio_best']:.0f}",
         "bessel_batch_load": f"{s['load_before'][0]:.1f}-{s['load_after'][0]:.1f}",
+        "bessel_batch_cpu_us": g3(b["cpu_seconds_per_value"] * 1e6),
+        "bessel_batch_flint_ratio_cpu": f"{b['flint_ratio_cpu']:.0f}",
+        "bessel_batch_threads": str(s["threads"]),
     }
 
 
