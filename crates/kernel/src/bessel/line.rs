@@ -33,8 +33,9 @@
 //! loop), ~600 ns in the band (two thirds in the node loop).
 //!
 //! Node loop: 8 independent partial sums over the nodes with the
-//! branch-free `exp`/`cos` of `vmath.rs` (~2 ulp each), compiled for
-//! AVX-512F / AVX2 / SSE2 and chosen at run time (same bits on each); libm
+//! branch-free `exp`/`cos` of `vmath.rs` (~2 ulp each; the Horner steps,
+//! also of the series for `ch s - 1`, `sh s - s`, fused), compiled for
+//! AVX-512F + FMA / AVX2 + FMA / SSE2 and chosen at run time (same bits on each); libm
 //! only where the phase could exceed `vmath::COS_MAX` (far outside the domain).
 //! About 7 ns per node with AVX-512 against 26 ns with libm. The nodes go
 //! in one pass of blocks of 8: a block below `s = 1` takes the series for
@@ -114,12 +115,14 @@ pub(crate) fn ks_line(nu: f64, x: f64, eps: f64) -> f64 {
     let e0 = big_e.hi;
     let d = (8.8 / p.sqrt()).min(0.9 * eps);
     // G(d) = max E(eps -+ d) - E(eps) = p (1 - cos d) + |nu d - q sin d|.
-    let (sd, cd) = d.sin_cos();
+    // Only the step depends on it: vmath's (inlined, no libm call; unfused,
+    // since this scalar code is not dispatched).
+    let (sd, cd) = vmath::sin_cos_unfused(d);
     let g = (p * (1.0 - cd) + (nu * d - q * sd).abs()).max(0.0);
     let h = 2.0 * std::f64::consts::PI * d / (39.0 + g);
     let ch_max = 1.0 + (40.0 + e0.max(0.0)) / p;
     let s_max = ch_max.acosh();
-    let n = (s_max / h).ceil() as usize;
+    let n = vmath::ceil_usize(s_max / h);
     // Nodes 1..=k_small have s < 1 (series for ch - 1, sh - s).
     let mut k_small = ((1.0 / h) as usize).min(n);
     while k_small > 0 && k_small as f64 * h >= 1.0 {
@@ -153,7 +156,8 @@ const LANES: usize = 8;
 #[inline(always)]
 fn cm1_shm_small(s: f64) -> (f64, f64) {
     let t = s * s;
-    let horner = |coef: &[f64]| coef.iter().rev().fold(0.0, |acc, &c| c + t * acc);
+    // Fused steps (see `vmath::simd_fn!`).
+    let horner = |coef: &[f64]| coef.iter().rev().fold(0.0_f64, |acc, &c| acc.mul_add(t, c));
     (t * horner(&CM1), s * t * horner(&SHM))
 }
 

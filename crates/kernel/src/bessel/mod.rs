@@ -19,19 +19,27 @@
 //! | `x >= nu`, `x > 1` | trapezoid on the line through the saddle, `eps = max(acos(nu/x), nu^{-1/3})` | `line.rs` |
 //!
 //! Cost per value, one thread of the 2-core test machine, mean over the
-//! 576 points of `scripts/bench_bessel.py` (`benches/bessel.rs`): series
-//! ~165 ns, line ~340 ns, band ~600 ns, saddle ~3 us. On its 200 000-point
-//! batch (`examples/bessel_profile.rs`) the series serves 50 % of the points
-//! and ~1/3 of the time, the line rule 39 % and ~1/3, the band 7 % and ~1/10,
-//! the saddle rule 4 % and ~1/5. [`k_imag_batch`] shares a batch between
+//! 576 points of `scripts/bench_bessel.py` (`benches/bessel.rs`), before the
+//! changes below: series ~165 ns, line ~340 ns, band ~600 ns, saddle ~3 us.
+//! On its 200 000-point batch (`examples/bessel_profile.rs`) the series
+//! serves 50 % of the points, the line rule 39 %, the band 7 %, the saddle
+//! rule 4 % (~1/4 of the time). Instructions per region on that batch
+//! (callgrind, AVX2 path, without the grid's construction), before -> now:
+//! series 104 -> 54 M (its phase vectorised across lanes, `nu` factors
+//! formed once per run of equal `nu`), line 188 -> 162 M and band 70 -> 60 M
+//! (fused Horner steps in the node loop), saddle 125 -> 100 M (the seed
+//! chain on `vmath`); one-thread CPU time of the batch 1.41x lower (median,
+//! same run, load ~7). [`k_imag_batch`] shares a batch between
 //! threads by an estimate of these costs
 //! ([`par::fill_weighted_slices`](crate::par::fill_weighted_slices)),
-//! serially when small; within a piece the series points go four at a time
-//! through the lock-step term loop of `series.rs` (same bits as one at a time).
+//! serially when small; within a piece the series points go eight at a time
+//! through the lock-step term loop and phase of `series.rs` (same bits as one
+//! at a time).
 //!
 //! `dd.rs` holds the double-double helpers for the large phases/exponents;
 //! `vmath.rs` the branch-free `exp`/`cos`/`sin_cos` of the line rules' and
-//! the saddle rule's node loops, run at the CPU's vector width. The
+//! the saddle rule's node loops, run at the CPU's vector width (with FMA
+//! where the CPU has it, same bits on every width). The
 //! band/saddle threshold `Phi = 5` is set by cost (the band rule is ~2.8x
 //! cheaper: 0.66 vs 1.8 us per value near `Phi = 5`) within accuracy: the
 //! two rules differ by <= 2.7e-15 of the envelope for `Phi` in [3, 5),
@@ -224,7 +232,8 @@ fn unscale_factor(nu: f64) -> f64 {
 /// Values `lo..lo + out.len()` of [`k_imag_batch`] (inputs already checked):
 /// the series points are queued and evaluated [`series::LANES`] at a time by
 /// [`series::ks_series_lanes`] (same bits as one at a time), the others one
-/// by one; `e^{-pi nu/2}` is formed once per run of equal `nu`.
+/// by one; `e^{-pi nu/2}` and the series' factors of `nu` alone
+/// ([`series::nu_part`]) are formed once per run of equal `nu`.
 fn fill_piece(nu: &[f64], x: &[f64], scaled: bool, lo: usize, out: &mut [f64]) {
     const L: usize = series::LANES;
     // The factor e^{-pi nu/2} of the last nu (a grid repeats nu along x).
@@ -239,15 +248,21 @@ fn fill_piece(nu: &[f64], x: &[f64], scaled: bool, lo: usize, out: &mut [f64]) {
         last.1 * ks
     };
     let (mut qi, mut qn, mut qx) = ([0usize; L], [0.0; L], [0.0; L]);
+    // The series' factors of the last nu (arg Gamma: nine atan at nu < 10).
+    let mut part = (f64::NAN, series::nu_part(0.0));
+    let mut qp = [part.1; L];
     let mut len = 0;
     for i in 0..out.len() {
         let (n, v) = (nu[lo + i].abs(), x[lo + i]);
         let r = region(n, v);
         if r == Region::Series {
-            (qi[len], qn[len], qx[len]) = (i, n, v);
+            if n != part.0 {
+                part = (n, series::nu_part(n));
+            }
+            (qi[len], qn[len], qx[len], qp[len]) = (i, n, v, part.1);
             len += 1;
             if len == L {
-                let ks = series::ks_series_lanes(&qn, &qx);
+                let ks = series::ks_series_lanes(&qn, &qx, &qp);
                 for j in 0..L {
                     out[qi[j]] = value(qn[j], ks[j]);
                 }
@@ -260,9 +275,9 @@ fn fill_piece(nu: &[f64], x: &[f64], scaled: bool, lo: usize, out: &mut [f64]) {
     if len > 0 {
         // Pad with copies of the first queued point (their values are dropped).
         for j in len..L {
-            (qn[j], qx[j]) = (qn[0], qx[0]);
+            (qn[j], qx[j], qp[j]) = (qn[0], qx[0], qp[0]);
         }
-        let ks = series::ks_series_lanes(&qn, &qx);
+        let ks = series::ks_series_lanes(&qn, &qx, &qp);
         for j in 0..len {
             out[qi[j]] = value(qn[j], ks[j]);
         }
@@ -311,7 +326,7 @@ pub fn k_imag_scaled(nu: f64, x: f64) -> Result<f64> {
 /// fails on the first point outside the domain of [`k_imag`].
 ///
 /// `Par::Seq` and `Par::Rayon` return identical numbers (each value is
-/// [`k_imag_scaled_unchecked`]'s, the series points evaluated four at a time
+/// [`k_imag_scaled_unchecked`]'s, the series points evaluated eight at a time
 /// with the same operations per point). With `Par::Rayon` the points are split
 /// between threads by their estimated cost (a batch of expensive points,
 /// such as the saddle region at large `nu`, is spread too), and a batch
