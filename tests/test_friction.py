@@ -131,3 +131,12 @@ def test_cli_friction_from_the_scene_file(tmp_path, capsys):
     assert "tangential force" in capsys.readouterr().out
     f.write_text(json.dumps({"face": "clamped", "friction": 0.2}))
     assert cli.main(["solve", str(f), "--h", "0.125"]) == 2
+
+
+def test_friction_past_the_splittings_reach_raises_convergence_error():
+    """mu kappa1 = 2.5 (nu = 0, mu = 5): the mixed splitting does not settle and
+    the bare call fails with the typed error; mu = 2 there converges (issue 23)."""
+    with pytest.raises(wc.ConvergenceError, match="friction"):
+        wc.solve(wc.Scene(lam=math.inf, nu=0.0, compliance=0.0, friction=5.0), h=0.125)
+    sol = wc.solve(wc.Scene(lam=math.inf, nu=0.0, compliance=0.0, friction=2.0), h=0.125)
+    assert sol.tangential_force == pytest.approx(2.0 * sol.force, rel=1e-15)

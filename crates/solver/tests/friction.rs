@@ -250,3 +250,50 @@ fn the_error_estimate_stays_honest_with_friction() {
         sol.error_estimate
     );
 }
+
+#[test]
+fn mixing_reaches_where_the_plain_splitting_stalled() {
+    // nu = 0 (kappa1 = 1/2) and mu = 2: the plain map q <- S(g - s mu F q)
+    // contracts by mu kappa1 = 1 at best and stalled above tol (residual
+    // 1.6e-8 on the half-space, 4e-9 on Problem A); Anderson mixing converges,
+    // and the solution satisfies the dense problem built from the definitions.
+    for scene in [
+        Scene {
+            nu: 0.0,
+            ..half_space(0.0, 2.0, Motion::Away)
+        },
+        Scene {
+            nu: 0.0,
+            friction: 2.0,
+            motion: Motion::Toward,
+            ..Scene::table1(Face::Sliding, 0.0)
+        },
+    ] {
+        let sol = solve(&scene, &at(0.125)).unwrap();
+        let r = dense_residual(&scene, &sol, sol.delta);
+        assert!(r < 2e-4, "lam {}: {r:e}", scene.lam);
+        let plain = Scene {
+            friction: 0.0,
+            ..scene.clone()
+        };
+        let p = solve(&plain, &at(0.125)).unwrap();
+        assert!(dense_residual(&scene, &p, p.delta) > 10.0 * 2e-4);
+    }
+}
+
+#[test]
+fn past_the_mixings_reach_the_solve_fails_with_a_convergence_error() {
+    // mu kappa1 = 2.5: neither the plain nor the mixed splitting settles; the
+    // call fails with the typed error (ConvergenceError in Python), no number.
+    let scene = Scene {
+        nu: 0.0,
+        ..half_space(0.0, 5.0, Motion::Away)
+    };
+    match solve(&scene, &at(0.125)) {
+        Err(SolverError::Convergence { method, hint, .. }) => {
+            assert!(method.contains("friction splitting"), "{method}");
+            assert!(hint.contains("friction coefficient"), "{hint}");
+        }
+        other => panic!("{other:?}"),
+    }
+}

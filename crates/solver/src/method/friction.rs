@@ -10,19 +10,26 @@
 //!
 //! A fixed point is exactly the frictional complementarity problem. For the
 //! half-space the symbols are `C ~ 1 / |k|` and `F ~ i kappa1 k_x / |k|^2`, so
-//! the map contracts at about `mu kappa1 |k_x| / |k| <= mu kappa1` (0.17 at
-//! `mu = 0.6`, `nu = 0.3`): a handful of warm-started solves. Each inner solve
-//! runs to a quarter of the residual tolerance; the splitting stops when the
-//! residual of the full problem, recomputed with `C + s mu F`, meets it, and
-//! fails with a [`SolverError::Convergence`] when it does not within
-//! [`MAX_SPLIT`] steps or stops falling.
+//! the plain map contracts at about `mu kappa1 |k_x| / |k| <= mu kappa1` (0.17
+//! at `mu = 0.6`, `nu = 0.3`; 0.3 at `nu = 0`). The inputs are mixed by
+//! Anderson's method ([`ANDERSON_DEPTH`] steps of history, restarted when a
+//! step does not lower the residual), which needs fewer inner solves than
+//! the plain map. Each inner solve runs to a quarter of the residual
+//! tolerance; the splitting stops when the residual of the full problem,
+//! recomputed with `C + s mu F` at an output of `S`, meets it, and fails with
+//! a [`SolverError::Convergence`] when it does not within [`MAX_SPLIT`] steps
+//! or stops falling.
 
+use super::anderson::Anderson;
 use super::auto::{self, Choice};
 use super::{newton, Attempt, Control, Method, Outcome, Params, Problem, Termination};
 use crate::base::error::{Result, SolverError};
 
-/// Most splitting steps (the contraction `mu kappa1` needs about 15 at `mu = 0.6`).
+/// Most splitting steps (the plain contraction `mu kappa1` needs about 15 at `mu = 0.6`).
 pub const MAX_SPLIT: usize = 60;
+
+/// Steps of history of the Anderson mixing of the splitting's inputs.
+pub const ANDERSON_DEPTH: usize = 5;
 
 /// One frictionless solve from a warm start: its outcome, attempts and the
 /// force multiplier `delta` (0 under displacement control).
@@ -39,6 +46,17 @@ fn split(
     q0: Option<&[f64]>,
     inner: &mut Inner,
 ) -> Result<(Choice, f64)> {
+    split_mixed(prob, ctl, q0, inner, ANDERSON_DEPTH)
+}
+
+/// [`split`] with `depth` steps of Anderson history (0: the plain map).
+fn split_mixed(
+    prob: &Problem,
+    ctl: &Control,
+    q0: Option<&[f64]>,
+    inner: &mut Inner,
+    depth: usize,
+) -> Result<(Choice, f64)> {
     let sym = prob.op.without_friction();
     let inner_ctl = Control {
         residual_tol: 0.25 * ctl.residual_tol,
@@ -46,6 +64,8 @@ fn split(
     };
     let n = prob.g.len();
     let mut q: Option<Vec<f64>> = q0.map(<[f64]>::to_vec);
+    let mut mix = Anderson::new(depth);
+    let mut last_r = f64::INFINITY;
     let (mut attempts, mut iterations, mut residuals) = (Vec::new(), 0, Vec::new());
     let mut best = f64::INFINITY;
     let mut since_best = 0;
@@ -105,7 +125,20 @@ fn split(
                 break;
             }
         }
-        q = Some(out.q);
+        // a mixed step that raised the residual: forget the history (the
+        // contact set moved and the linearisation with it)
+        if r >= last_r {
+            mix.restart();
+        }
+        last_r = r;
+        let x = q.unwrap_or_else(|| vec![0.0; n]);
+        let mut next = mix.next(&x, &out.q);
+        // the input is a pressure: S and F see it only through F q and the
+        // warm start, which stay physical when it does
+        for v in &mut next {
+            *v = v.max(0.0);
+        }
+        q = Some(next);
     }
     Err(SolverError::Convergence {
         method: "friction splitting".into(),

@@ -12,6 +12,7 @@
 //! [`Termination::Converged`] is ever turned into a result; every run is
 //! reported as an [`Attempt`].
 
+pub mod anderson;
 pub mod auto;
 mod driver;
 pub mod friction;
