@@ -68,7 +68,9 @@ fn shipped_l_star_meets_the_plane_strain_wedge_and_the_rest_is_refused() {
                 // the half-space part: pi kappa1 sgn(r - 1), whose 2-D
                 // counterpart is the half-plane's step (1 - 2 nu) / (2 G) H(r - 1)
                 let total = |r: f64| {
-                    along_edge(|dz| l_half_space(row.nu, r - 1.0, dz) + t.l_star_unchecked(r, 1.0, dz))
+                    along_edge(|dz| {
+                        l_half_space(row.nu, r - 1.0, dz) + t.l_star_unchecked(r, 1.0, dz)
+                    })
                 };
                 let got = total(row.r) - total(1.0);
                 let k = kappa1(row.nu);
