@@ -103,3 +103,49 @@ def test_shipped_k_star_meets_the_plane_strain_wedge(face, alpha, nu):
         assert abs(got - want) < 1e-4, (r, got, want)
     # and the limit is not trivially small
     assert abs(want) > 0.05
+
+
+def _spec_w(u, alpha, nu, face):
+    """The paper's W functions (spec section 3): W_1, W_2 and (W_3 - W_4) / 2."""
+    ch, sh = math.cosh, math.sinh
+    kap = 3 - 4 * nu
+    if face == "sliding":
+        b = 2 * alpha
+        return (ch(b * u) - math.cos(b)) / (sh(b * u) + u * math.sin(b))
+    if face == "clamped":
+        num = 2 * kap * sh(2 * alpha * u) - 2 * u * math.sin(2 * alpha)
+        den = 2 * kap * ch(2 * alpha * u) + 2 * u * u - 2 * u * u * math.cos(2 * alpha) + kap**2 + 1
+        return num / den
+    w3 = (ch(alpha * u) - math.cos(alpha)) / (sh(alpha * u) + u * math.sin(alpha))
+    w4 = -(ch(alpha * u) + math.cos(alpha)) / (sh(alpha * u) - u * math.sin(alpha))
+    return (w3 - w4) / 2
+
+
+@pytest.mark.parametrize(("face", "alpha"), [("sliding", 1.1), ("clamped", 0.8), ("free", 2.6)])
+def test_on_the_imaginary_axis_the_normal_symbol_is_the_papers_w(face, alpha):
+    """``lam W(i u) = i (1 - nu) W_m(u)``: the plane-strain symbol of the normal
+    load is the paper's W of (3.1)/(3.4), from its printed formulas: the link
+    that makes the Mellin symbols of the tangential load the plane-strain part
+    of the Kontorovich-Lebedev symbol an ``L_*`` must have."""
+    for nu in (0.0, 0.3):
+        for u in (0.2, 1.0, 3.5):
+            got = (1j * u * ps.transform(1j * u, alpha, nu, face, "normal"))[0]
+            want = 1j * (1 - nu) * _spec_w(u, alpha, nu, face)
+            assert abs(got - want) < 1e-13 * abs(want), (nu, u, got, want)
+
+
+@pytest.mark.parametrize("face", ["sliding", "clamped", "free"])
+def test_closed_forms_of_the_plane_strain_l_star(face):
+    """The symbols of docs/friction_lstar.md against the numeric 4 x 4 solve,
+    and their continuity at the special apertures (0 at A 90, C 180)."""
+    for nu in (0.0, 0.3, 0.45):
+        for alpha in (0.4, 1.1, 2.0, 3.0):
+            hp = ps.half_plane_transform(LAM, nu, "tangential")
+            got = LAM * (ps.transform(LAM, alpha, nu, face, "tangential") - hp)
+            want = ps.l_star_symbol(LAM, alpha, nu, face)
+            assert np.max(np.abs(got - want)) < 1e-11
+    special = {"sliding": math.pi / 2, "free": math.pi}.get(face)
+    if special is not None:
+        assert np.max(np.abs(ps.l_star_symbol(LAM, special, 0.3, face))) < 1e-14
+        near = ps.l_star_symbol(LAM, special + 1e-6, 0.3, face)
+        assert 0 < np.max(np.abs(near)) < 1e-4

@@ -54,7 +54,7 @@ from numpy.typing import ArrayLike, NDArray
 FaceName = Literal["sliding", "clamped", "free"]
 LoadName = Literal["normal", "tangential"]
 
-__all__ = ["transform", "half_plane_transform", "integrated_difference"]
+__all__ = ["transform", "half_plane_transform", "integrated_difference", "l_star_symbol"]
 
 
 def _basis(lam: NDArray[Any], phi: float, nu: float) -> dict[str, NDArray[Any]]:
@@ -149,3 +149,24 @@ def integrated_difference(
         t0 = float(t[-1]) + dt
     # (1 / 2 pi) Int_R = (1 / pi) Int_0^inf Re, times 2 pi / (1 - nu)
     return 2.0 * dt * total / (1.0 - nu)
+
+
+def l_star_symbol(lam: ArrayLike, alpha: float, nu: float, face: FaceName) -> NDArray[Any]:
+    """Closed form of ``lam (W - W_half_plane)`` for the tangential load: the
+    Mellin symbol of the plane-strain limit of ``L_*`` (solved symbolically
+    from the same four conditions; ``docs/friction_lstar.md``).
+
+    - sliding: ``-(1 - nu) (lam + 1) sin 2a / (sin 2a lam + lam sin 2a)``
+    - free: ``-(1 - nu) lam (lam + 1) sin^2 a / (lam^2 sin^2 a - sin^2 a lam)``
+    - clamped: ``-(1 - nu) (lam (lam + 1) sin^2 a - 2 (1 - 2 nu)(1 - nu))
+      / (lam^2 sin^2 a - 4 (1 - nu)^2 + kappa sin^2 a lam)``
+    """
+    lam = np.atleast_1d(np.asarray(lam, dtype=np.complex128))
+    s2, s1 = math.sin(2.0 * alpha), math.sin(alpha) ** 2
+    if face == "sliding":
+        return -(1.0 - nu) * (lam + 1.0) * s2 / (np.sin(2.0 * alpha * lam) + lam * s2)
+    if face == "free":
+        return -(1.0 - nu) * lam * (lam + 1.0) * s1 / (lam**2 * s1 - np.sin(alpha * lam) ** 2)
+    kap = 3.0 - 4.0 * nu
+    den = lam**2 * s1 - 4.0 * (1.0 - nu) ** 2 + kap * np.sin(alpha * lam) ** 2
+    return -(1.0 - nu) * (lam * (lam + 1.0) * s1 - 2.0 * (1.0 - 2.0 * nu) * (1.0 - nu)) / den
