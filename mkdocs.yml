@@ -83,7 +83,9 @@ nav:
       - Sweeps on Dask: guide/sweeps.md
       - The command line: guide/cli.md
       - Jupyter: guide/jupyter.md
-  - Theory: theory.md
+  - Theory:
+      - theory.md
+      - "Friction: L_* on general wedges": friction_lstar.md
   - Accuracy: accuracy.md
   - Performance: performance.md
   - Gallery:
