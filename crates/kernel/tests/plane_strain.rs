@@ -8,8 +8,7 @@
 //! half-plane's in the units of `Int K dz`: the limit of `Int K_* dz`
 //! ("normal") and of `Int L_* dz` ("tangential"), up to a constant.
 
-use wedgecontact_kernel::wedge::{kappa1, l_half_space, Face, Tangential, Wedge};
-use wedgecontact_kernel::Par;
+use wedgecontact_kernel::wedge::{kappa1, l_half_space, Face, Tangential};
 
 struct Row {
     face: Face,
