@@ -29,11 +29,12 @@ impl Anderson {
     /// ```
     /// use wedgecontact_solver::method::anderson::Anderson;
     /// // x = T(x) = 0.5 x + 1 has the fixed point 2; one mixed step finds it
+    /// // (to the relative ridge 1e-12 of the least-squares solve)
     /// let mut a = Anderson::new(3);
     /// let t = |x: f64| 0.5 * x + 1.0;
     /// let x1 = a.next(&[0.0], &[t(0.0)]);
     /// let x2 = a.next(&x1, &[t(x1[0])]);
-    /// assert!((x2[0] - 2.0).abs() < 1e-14);
+    /// assert!((x2[0] - 2.0).abs() < 1e-10);
     /// ```
     pub fn new(depth: usize) -> Anderson {
         Anderson {
@@ -44,14 +45,30 @@ impl Anderson {
         }
     }
 
-    /// Forget the history (after a step that did not help).
+    /// Forget the history (after a step that did not help): the next step is
+    /// the plain one.
+    ///
+    /// ```
+    /// use wedgecontact_solver::method::anderson::Anderson;
+    /// let mut a = Anderson::new(3);
+    /// a.next(&[0.0], &[1.0]);
+    /// a.restart();
+    /// assert_eq!(a.next(&[1.0], &[1.5]), vec![1.5]);
+    /// ```
     pub fn restart(&mut self) {
         self.last = None;
         self.df.clear();
         self.dy.clear();
     }
 
-    /// The next input after `y = T(x)`.
+    /// The next input after `y = T(x)`: `y` minus the combination of past
+    /// output differences that best cancels the residual `y - x`.
+    ///
+    /// ```
+    /// use wedgecontact_solver::method::anderson::Anderson;
+    /// let mut a = Anderson::new(2);
+    /// assert_eq!(a.next(&[0.0, 0.0], &[1.0, 2.0]), vec![1.0, 2.0]); // no history yet
+    /// ```
     pub fn next(&mut self, x: &[f64], y: &[f64]) -> Vec<f64> {
         let f: Vec<f64> = y.iter().zip(x).map(|(y, x)| y - x).collect();
         if let Some((f0, y0)) = self.last.take() {
