@@ -1,18 +1,20 @@
 //! The influence operator `C` on one grid ([`Operator`]): `C_R` by its 2-D
 //! circulant, `C_*` from its `K_*` part (`kstar.rs`) (module docs of [`crate::operator`]).
 
+use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::Arc;
 use std::time::Instant;
+use wedgecontact_kernel::par::dot;
 use wedgecontact_kernel::wedge::WedgeOptions;
 use wedgecontact_kernel::Par;
 
 use super::cache::KernelCache;
-use super::fft::{chunks, chunks_fft, dot2, lanes, Fft, C64};
+use super::fft::{chunks, chunks_fft, dot2, lanes, Fft, Pool, C64};
 use super::friction::FrictionPart;
 use super::kstar::{Blocks, KStarPart};
 use crate::base::error::Result;
 use crate::base::memory;
-use crate::geometry::grid::Grid;
+use crate::geometry::grid::{is_even_in_y, mirror_mean, Grid};
 use crate::model::scene::Scene;
 
 /// `Int_{[x1,x2] x [y1,y2]} dx dy / sqrt(x^2 + y^2)` by the antiderivative
@@ -49,6 +51,47 @@ pub(super) fn cr_table(grid: &Grid) -> Vec<f64> {
     cr
 }
 
+/// `Y_f = i^-f Z` of a real `Z` (the inverse of [`Operator::apply`]'s phase).
+fn unphase(f: usize, z: f64) -> C64 {
+    match f % 4 {
+        0 => C64::new(z, 0.0),
+        1 => C64::new(0.0, -z),
+        2 => C64::new(-z, 0.0),
+        _ => C64::new(0.0, z),
+    }
+}
+
+/// Two counters; a clone starts at zero (it is another operator's count).
+#[derive(Debug, Default)]
+struct Counts([AtomicUsize; 2]);
+
+impl Clone for Counts {
+    fn clone(&self) -> Self {
+        Counts::default()
+    }
+}
+
+impl std::ops::Deref for Counts {
+    type Target = [AtomicUsize; 2];
+    fn deref(&self) -> &Self::Target {
+        &self.0
+    }
+}
+
+/// The buffers of one product: every entry is written before it is read,
+/// so reused buffers give the bits of fresh ones.
+#[derive(Default)]
+struct Buffers {
+    /// The column spectra `[k][f]` (re, im interleaved), then the products
+    /// along x `[f][re | im][i]`: one buffer, as the first is dead before
+    /// the second is written (the five doubles per node of
+    /// [`memory::WORK_DOUBLES`]'s product).
+    cy: Vec<f64>,
+    sre: Vec<f64>,
+    sim: Vec<f64>,
+    lines: Vec<f64>,
+}
+
 /// The influence operator on one grid.
 #[derive(Debug, Clone)]
 pub struct Operator {
@@ -67,6 +110,10 @@ pub struct Operator {
     fy: Fft,
     fx: Fft,
     norm_inf: f64,
+    /// The products' buffers, reused ([`Pool`]).
+    buffers: Pool<Buffers>,
+    /// Products `[general, mirror-even]`.
+    products: Counts,
     /// Seconds spent in the kernel crate (`K_*` table).
     pub kernel_seconds: f64,
     /// Seconds spent assembling `C_R` and the spectra.
@@ -114,7 +161,7 @@ impl Operator {
             } else {
                 let (radii, dz) = Self::radii(scene, grid, 0.0);
                 let work = memory::working_bytes(nx, ny, scene.compliance > 0.0);
-                match Self::factored(&wedge, grid, (&radii, &dz), cache, par, work)? {
+                match Self::factored(&wedge, grid, (&radii, &dz), cache, par, (work, Some(&cr)))? {
                     Some(p) => Some(p),
                     None => {
                         let peak = Self::dense_need(&wedge, grid, (&radii, &dz), work);
@@ -140,6 +187,8 @@ impl Operator {
             fy,
             fx: Fft::new(2 * nx - 2),
             norm_inf: 0.0,
+            buffers: Pool::default(),
+            products: Counts::default(),
             kernel_seconds,
             assembly_seconds: 0.0,
         };
@@ -288,32 +337,70 @@ impl Operator {
 
     /// `out = C q` (both row-major on the grid). `Par::Seq` and `Par::Rayon`
     /// give identical results: the same scalar code computes each value.
+    ///
+    /// A `q` even in y bit for bit (`q(x, y_j) = q(x, y_{ny-1-j})`, a
+    /// centred punch's iterate) takes half the transforms along x and half
+    /// the `K_*` products: on the period `2 ny - 2` the column spectra of an
+    /// even column are `i^-f R_f` with `R_f` real (the phase of its centre
+    /// `(ny - 1) / 2` is exactly `pi f / 2`), and `C`'s action per bin is
+    /// real-linear, so it acts on `R_f` once. The result differs from the
+    /// general path by rounding and is made even bit for bit (the mean of
+    /// the two mirror values), so the iterates stay even. Counted by
+    /// [`Operator::mirror_products`].
     pub fn apply(&self, q: &[f64], out: &mut [f64], par: Par) {
+        self.apply_with(q, out, par, true)
+    }
+
+    /// [`Operator::apply`], the mirror path allowed or not.
+    fn apply_with(&self, q: &[f64], out: &mut [f64], par: Par, mirror: bool) {
         let (nx, ny) = (self.grid.nx, self.grid.ny);
+        let even = mirror && self.friction.is_none() && is_even_in_y(q, nx, ny);
+        self.products[usize::from(even)].fetch_add(1, Ordering::Relaxed);
         let ly = self.fy.len();
         // One decision for the whole product: coarse grids run serially.
         let dense = if self.kstar.is_some() { 4 * nx } else { 0 };
         let par = par.for_work(nx * ny * (dense + 100));
+        let mut b = self.buffers.take(Buffers::default);
+        let Buffers {
+            cy,
+            sre,
+            sim,
+            lines,
+        } = &mut b;
         // Spectra of the columns x = x_k along y, [k][f] ...
-        let mut cols = vec![C64::default(); nx * ny];
-        chunks_fft(par, &self.fy, &mut cols, ny, |w, k, s| {
+        cy.resize(2 * nx * ny, 0.0);
+        chunks_fft(par, &self.fy, cy, 2 * ny, |w, k, s| {
             w.x.fill(0.0);
             for j in 0..ny {
                 w.x[j] = q[j * nx + k];
             }
             self.fy.forward(w);
-            s.copy_from_slice(&w.spec);
+            for (s, c) in s.chunks_exact_mut(2).zip(&w.spec) {
+                (s[0], s[1]) = (c.re, c.im);
+            }
         });
         // ... stored frequency-major, [f][k], for contiguous products.
-        let (mut sre, mut sim) = (vec![0.0; ny * nx], vec![0.0; ny * nx]);
+        sre.resize(ny * nx, 0.0);
+        sim.resize(ny * nx, 0.0);
         for k in 0..nx {
             for f in 0..ny {
-                let c = cols[k * ny + f];
-                sre[f * nx + k] = c.re;
-                sim[f * nx + k] = c.im;
+                let c = 2 * (k * ny + f);
+                sre[f * nx + k] = cy[c];
+                sim[f * nx + k] = cy[c + 1];
             }
         }
-        drop(cols);
+        if even {
+            // R_f = Re(i^f Q_f), exactly (no rounding): sre now holds R.
+            for f in 0..ny {
+                let (r, i) = (&mut sre[f * nx..(f + 1) * nx], &sim[f * nx..(f + 1) * nx]);
+                match f % 4 {
+                    0 => {}
+                    1 => r.iter_mut().zip(i).for_each(|(r, i)| *r = -i),
+                    2 => r.iter_mut().for_each(|r| *r = -*r),
+                    _ => r.copy_from_slice(i),
+                }
+            }
+        }
         // Without K_*, C_R per bin f: the circulant along x, on the real and
         // imaginary parts separately (its spectrum is real); [f][re | im][i].
         let dense = match self.kstar.as_deref() {
@@ -333,10 +420,12 @@ impl Operator {
         // Columns of q that vanish have zero spectra: the sums skip them in
         // whole lanes of four ([`dot2`]), adding only exact zeros less.
         let (klo, khi) = lanes(nx, |k| (0..ny).any(|j| q[j * nx + k] != 0.0));
-        let mut yr = vec![0.0; if dense.is_none() { ny * 2 * nx } else { 0 }];
-        chunks_fft(par, &self.fx, &mut yr, 2 * nx, |w, f, out| {
+        let yr = &mut cy[..if dense.is_none() { ny * 2 * nx } else { 0 }];
+        let (sre, sim) = (&*sre, &*sim);
+        chunks_fft(par, &self.fx, yr, 2 * nx, |w, f, out| {
             let c = &self.cr_hat[f * nx..(f + 1) * nx];
-            for (part, src) in [&sre, &sim].into_iter().enumerate() {
+            let parts = if even { 1 } else { 2 };
+            for (part, src) in [sre, sim].into_iter().enumerate().take(parts) {
                 w.x.fill(0.0);
                 w.x[..nx].copy_from_slice(&src[f * nx..(f + 1) * nx]);
                 self.fx.forward(w);
@@ -346,17 +435,30 @@ impl Operator {
                 self.fx.inverse(w);
                 out[part * nx..(part + 1) * nx].copy_from_slice(&w.x[..nx]);
             }
-            if let Some(lr) = low_rank {
-                let s = f * nx..(f + 1) * nx;
-                lr.add_product(f, &sre[s.clone()], &sim[s], (klo, khi), out);
+            match low_rank {
+                Some(lr) if even => {
+                    lr.add_product_one(f, &sre[f * nx..(f + 1) * nx], (klo, khi), &mut out[..nx])
+                }
+                Some(lr) => {
+                    let s = f * nx..(f + 1) * nx;
+                    lr.add_product(f, &sre[s.clone()], &sim[s], (klo, khi), out);
+                }
+                None => {}
             }
         });
         // Per line i: Y_f = sum_k hat T_f[i][k] Q_f[k] (or the products
         // above), then back to y.
-        let mut lines = vec![0.0; nx * ny];
-        chunks_fft(par, &self.fy, &mut lines, ny, |w, i, line| {
+        lines.resize(nx * ny, 0.0);
+        let yr = &*yr;
+        chunks_fft(par, &self.fy, lines, ny, |w, i, line| {
             for f in 0..ny {
                 w.spec[f] = match dense {
+                    Some(hat) if even => {
+                        let row = (i * ny + f) * nx;
+                        let t = &hat[row + klo..row + khi];
+                        unphase(f, dot(t, &sre[f * nx + klo..f * nx + khi]))
+                    }
+                    None if even => unphase(f, yr[f * 2 * nx + i]),
                     Some(hat) => {
                         let row = (i * ny + f) * nx;
                         let t = &hat[row + klo..row + khi];
@@ -377,9 +479,20 @@ impl Operator {
                 out[j * nx + i] = lines[i * ny + j];
             }
         }
+        if even {
+            mirror_mean(out, nx, ny);
+        }
+        self.buffers.give(b);
         if let Some(f) = &self.friction {
             f.add_product(q, out);
         }
+    }
+
+    /// Products so far `(general, mirror-even)` (see [`Operator::apply`]);
+    /// a clone starts at zero.
+    pub fn mirror_products(&self) -> (usize, usize) {
+        let [a, b] = &*self.products;
+        (a.load(Ordering::Relaxed), b.load(Ordering::Relaxed))
     }
 
     /// `C q` as a new vector.
@@ -391,276 +504,4 @@ impl Operator {
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::base::error::SolverError;
-    use wedgecontact_kernel::par::dot;
-    use wedgecontact_kernel::wedge::KStarGrid;
-    use wedgecontact_kernel::wedge::{Face, Wedge};
-
-    #[test]
-    fn fused_dot_is_dot_bit_for_bit() {
-        for n in [0, 1, 3, 4, 7, 97, 129] {
-            let v = |s: usize| -> Vec<f64> {
-                (0..n)
-                    .map(|i| (((i * s) % 13) as f64 - 6.0).exp() / 3.0)
-                    .collect()
-            };
-            let (t, a, b) = (v(5), v(7), v(11));
-            let (re, im) = dot2(&t, &a, &b);
-            assert_eq!(
-                (re.to_bits(), im.to_bits()),
-                (dot(&t, &a).to_bits(), dot(&t, &b).to_bits())
-            );
-        }
-    }
-
-    #[test]
-    fn skipped_zero_lanes_leave_the_sums_bit_for_bit() {
-        let n = 23;
-        let t: Vec<f64> = (0..n).map(|i| 1.0 / (1.0 + i as f64)).collect();
-        for (lo, hi) in [(0, 0), (5, 6), (4, 8), (9, 21), (21, 23), (0, 23)] {
-            let a: Vec<f64> = (0..n)
-                .map(|k| {
-                    if (lo..hi).contains(&k) {
-                        (k as f64).sin()
-                    } else {
-                        0.0
-                    }
-                })
-                .collect();
-            let (klo, khi) = lanes(n, |k| a[k] != 0.0);
-            assert!(klo % 4 == 0 && (khi % 4 == 0 || khi == n) && klo <= khi);
-            let (re, im) = dot2(&t[klo..khi], &a[klo..khi], &a[klo..khi]);
-            assert_eq!(
-                (re.to_bits(), im.to_bits()),
-                (dot(&t, &a).to_bits(), dot(&t, &a).to_bits()),
-                "{lo} {hi}"
-            );
-        }
-    }
-
-    #[test]
-    fn unit_cell_self_influence_is_4_asinh_1() {
-        // Int over [-1/2,1/2]^2 of 1/R = 4 ln(1 + sqrt 2).
-        let v = rect_integral(-0.5, 0.5, -0.5, 0.5);
-        assert!((v - 4.0 * (1.0 + 2f64.sqrt()).ln()).abs() < 1e-14);
-        // additive over a split straddling an axis
-        let parts = rect_integral(-0.5, 0.0, 0.5, 1.5) + rect_integral(0.0, 0.5, 0.5, 1.5);
-        assert!((rect_integral(-0.5, 0.5, 0.5, 1.5) - parts).abs() < 1e-14);
-        assert!(
-            (rect_integral(-0.5, 0.5, 0.5, 1.5) - 2.0 * rect_integral(0.0, 0.5, 0.5, 1.5)).abs()
-                < 1e-14
-        );
-    }
-
-    /// The dense `C` built from its definition: `h rect_integral` of the
-    /// offset and `h^2 K_*` from the kernel's own grid table (no FFT).
-    fn dense(scene: &Scene, grid: &Grid) -> Vec<f64> {
-        let (nx, ny, h) = (grid.nx, grid.ny, grid.h);
-        let n = grid.len();
-        let table = if scene.is_half_space() {
-            None
-        } else {
-            let w = Wedge::new(scene.alpha, scene.nu, scene.face).unwrap();
-            let radii: Vec<f64> = grid.x.iter().map(|x| scene.lam + x).collect();
-            let dz: Vec<f64> = (0..ny).map(|m| m as f64 * h).collect();
-            Some(w.k_star_grid(&radii, &dz, Par::Seq).unwrap())
-        };
-        let mut c = vec![0.0; n * n];
-        for p in 0..n {
-            for s in 0..n {
-                let (i, j, k, l) = (p % nx, p / nx, s % nx, s / nx);
-                let (a, b) = (i.abs_diff(k) as f64, j.abs_diff(l) as f64);
-                let star = table.as_ref().map_or(0.0, |t| t.get(i, k, j.abs_diff(l)));
-                c[p * n + s] = h * rect_integral(a - 0.5, a + 0.5, b - 0.5, b + 0.5) + h * h * star;
-            }
-        }
-        c
-    }
-
-    /// The product, every entry, the diagonal and `||C||_inf` against the dense `C`.
-    fn check_against_dense(scene: &Scene, grid: &Grid, tol: f64) {
-        let op = Operator::new(scene, grid, Par::Seq).unwrap();
-        let n = grid.len();
-        let c = dense(scene, grid);
-        let q: Vec<f64> = (0..n).map(|p| ((p * 5 % 11) as f64 - 4.0) / 3.0).collect();
-        let fast = op.mul(&q, Par::Seq);
-        let mut norm: f64 = 0.0;
-        for p in 0..n {
-            let row = &c[p * n..(p + 1) * n];
-            let slow: f64 = row.iter().zip(&q).map(|(c, q)| c * q).sum();
-            let scale: f64 = row.iter().zip(&q).map(|(c, q)| (c * q).abs()).sum();
-            assert!(
-                (fast[p] - slow).abs() <= tol * scale,
-                "p {p}: {} vs {slow}",
-                fast[p]
-            );
-            for s in 0..n {
-                assert!(
-                    (op.entry(p, s) - row[s]).abs() <= tol * row[s].abs(),
-                    "{p} {s}"
-                );
-            }
-            assert!((op.diag(p) - row[p]).abs() <= tol * row[p]);
-            norm = norm.max(row.iter().map(|c| c.abs()).sum());
-        }
-        assert!((op.norm_inf() - norm).abs() <= tol * norm);
-        let par = Operator::new(scene, grid, Par::Rayon).unwrap();
-        assert_eq!(par.mul(&q, Par::Rayon), fast);
-        assert_eq!(op.mul(&q, Par::Rayon), fast);
-    }
-
-    #[test]
-    fn half_space_matvec_equals_dense_sum() {
-        // 2-D circulant only; nx = 5, ny = 9: periods 8 x 16, and nx = 4,
-        // ny = 7: periods 6 x 12 (not powers of two); a rectangle off centre.
-        let mut scene = Scene::table1(Face::Sliding, 0.0);
-        scene.lam = f64::INFINITY;
-        check_against_dense(&scene, &Grid::new(0.5, 0.25).unwrap(), 1e-13);
-        check_against_dense(&scene, &Grid::new(0.5, 1.0 / 3.0).unwrap(), 1e-13);
-        let r = crate::geometry::grid::Rectangle {
-            x_lo: -0.25,
-            x_hi: 1.0,
-            y_half: 0.75,
-        };
-        check_against_dense(&scene, &Grid::on(&r, 0.125).unwrap(), 1e-13);
-    }
-
-    #[test]
-    fn matvec_equals_dense_sum_with_k_star() {
-        // The mirror wedge (closed form) and a general-route wedge, so K_*
-        // enters every block; ny = 7 gives a period 12.
-        let mirror = Scene::table1(Face::Sliding, 0.0);
-        check_against_dense(&mirror, &Grid::new(0.5, 0.25).unwrap(), 1e-13);
-        let mut scene = Scene::table1(Face::Clamped, 0.0);
-        scene.alpha = 1.4;
-        check_against_dense(&scene, &Grid::new(0.5, 1.0 / 3.0).unwrap(), 1e-13);
-        // symmetric, mirror term included
-        let grid = Grid::new(0.5, 0.25).unwrap();
-        let op = Operator::new(&mirror, &grid, Par::Seq).unwrap();
-        let (x, y) = (&grid.x, &grid.y);
-        let (p, s) = (2 * grid.nx + 1, 5 * grid.nx + 4);
-        let image = grid.h * grid.h / ((2.0 + x[1] + x[4]).powi(2) + (y[2] - y[5]).powi(2)).sqrt();
-        let r = grid.h * rect_integral(2.5, 3.5, 2.5, 3.5);
-        assert!((op.entry(p, s) - op.entry(s, p)).abs() < 1e-15);
-        assert!((op.entry(p, s) - r - image).abs() < 1e-14);
-    }
-
-    /// Whether the operator holds its `K_*` part factored.
-    fn is_low_rank(op: &Operator) -> bool {
-        matches!(
-            op.kstar.as_deref(),
-            Some(KStarPart {
-                blocks: Blocks::LowRank(_),
-                ..
-            })
-        )
-    }
-
-    #[test]
-    fn factored_matvec_equals_dense_sum() {
-        // 65 radii: the proxy applies (degree 32), K_* enters factored.
-        let mut scene = Scene::table1(Face::Clamped, 0.0);
-        scene.alpha = 1.4;
-        let r = crate::geometry::grid::Rectangle {
-            x_lo: -0.25,
-            x_hi: 0.25,
-            y_half: 1.0 / 32.0,
-        };
-        let grid = Grid::on(&r, 1.0 / 128.0).unwrap();
-        assert!(is_low_rank(
-            &Operator::new(&scene, &grid, Par::Seq).unwrap()
-        ));
-        check_against_dense(&scene, &grid, 1e-13);
-    }
-
-    #[test]
-    fn factored_product_equals_the_dense_product_of_the_interpolated_table() {
-        // The factored part against the dense spectra of the same (interpolated)
-        // table: equal but for rounding; the diagonal bit for bit.
-        let mut thin = Scene::table1(Face::Sliding, 0.0);
-        thin.alpha = 1.2;
-        let off = crate::geometry::grid::Rectangle {
-            x_lo: -0.2,
-            x_hi: 0.3,
-            y_half: 0.25,
-        };
-        for (scene, grid) in [
-            (
-                Scene::table1(Face::Clamped, 0.0),
-                Grid::new(0.5, 1.0 / 64.0).unwrap(),
-            ),
-            (
-                Scene::table1(Face::Free, 0.0),
-                Grid::new(0.5, 1.0 / 64.0).unwrap(),
-            ),
-            (thin, Grid::on(&off, 1.0 / 128.0).unwrap()),
-        ] {
-            let op = Operator::new(&scene, &grid, Par::Seq).unwrap();
-            assert!(is_low_rank(&op), "{:?}", scene.face);
-            let w = Wedge::new(scene.alpha, scene.nu, scene.face).unwrap();
-            let radii: Vec<f64> = grid.x.iter().map(|x| scene.lam + x).collect();
-            let dz: Vec<f64> = (0..grid.ny).map(|m| m as f64 * grid.h).collect();
-            let KStarGrid::Chebyshev(c) = w.k_star_grid_factored(&radii, &dz, Par::Seq).unwrap()
-            else {
-                panic!("the proxy applies on {} radii", radii.len());
-            };
-            let mut dense = op.clone();
-            let part = KStarPart::dense(c.to_table(Par::Seq), &op.cr, &grid, &op.fy, Par::Seq);
-            dense.kstar = Some(Arc::new(part));
-            dense.cr_hat = Vec::new();
-            dense.norm_inf = dense.row_sum_max(Par::Seq);
-            let norm = (op.norm_inf() - dense.norm_inf()).abs() / dense.norm_inf();
-            assert!(norm < 1e-14, "{norm:e}");
-            for p in 0..grid.nx {
-                assert_eq!(op.diag(p).to_bits(), dense.diag(p).to_bits());
-            }
-            let n = grid.len();
-            // a full vector, and one with zero columns (the skipped lanes)
-            let full: Vec<f64> = (0..n).map(|p| ((p * 7 % 13) as f64 - 5.0) / 4.0).collect();
-            let patch: Vec<f64> = (0..n)
-                .map(|p| {
-                    if (9..30).contains(&(p % grid.nx)) {
-                        full[p]
-                    } else {
-                        0.0
-                    }
-                })
-                .collect();
-            let mut worst: f64 = 0.0;
-            for q in [full, patch] {
-                let (a, b) = (op.mul(&q, Par::Seq), dense.mul(&q, Par::Seq));
-                let scale = op.norm_inf() * q.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-                let err = a
-                    .iter()
-                    .zip(&b)
-                    .fold(0.0f64, |m, (x, y)| m.max((x - y).abs()));
-                worst = worst.max(err / scale);
-                assert_eq!(op.mul(&q, Par::Rayon), a);
-            }
-            assert!(worst < 1e-13, "{:?}: {worst:e}", scene.face);
-            for (p, s) in [(0, 1), (3, 5 * grid.nx + 40), (17 * grid.nx + 2, 60)] {
-                let (a, b) = (op.entry(p, s), dense.entry(p, s));
-                assert!((a - b).abs() <= 1e-13 * b.abs(), "{p} {s}: {a} vs {b}");
-            }
-            // assembly on rayon: the same part
-            let par = Operator::new(&scene, &grid, Par::Rayon).unwrap();
-            let q: Vec<f64> = (0..n).map(|p| (p % 5) as f64).collect();
-            assert_eq!(par.mul(&q, Par::Seq), op.mul(&q, Par::Seq));
-            assert_eq!(par.norm_inf().to_bits(), op.norm_inf().to_bits());
-        }
-    }
-
-    #[test]
-    fn too_large_grids_are_refused() {
-        for h in [1.0 / 4096.0, 1e-12] {
-            assert!(matches!(
-                Grid::new(0.5, h),
-                Err(SolverError::TooLarge { budget, .. }) if budget == memory::MEMORY_BUDGET
-            ));
-        }
-        let fits = Grid::new(0.5, 1.0 / 2048.0).unwrap();
-        assert!(Operator::bytes_needed(&fits) <= memory::MEMORY_BUDGET);
-    }
-}
+mod tests;
