@@ -285,6 +285,8 @@ fn predicted_grids_are_not_built() {
             "the part of h = {h}, solved, is not in the cache"
         );
     }
+    // Built in the memory check, before the grid's solve: still the kernel's time.
+    assert!(sol.timings.kernel > 0.0, "{:?}", sol.timings);
     for k in 1..=3 {
         let finer = sol.h / f64::from(1 << k);
         assert_eq!(
@@ -293,4 +295,21 @@ fn predicted_grids_are_not_built() {
             "the part of h = {finer}, never solved, was built"
         );
     }
+}
+
+/// The phases account for the solve's time: the factored `K_*` part, built
+/// in the memory check before the grid's solve (which takes it from the
+/// cache), is the kernel's time (it read 0).
+#[test]
+fn the_phases_account_for_the_time() {
+    use wedgecontact_solver::Domain;
+    let scene = Scene::table1(Face::Clamped, 0.0);
+    let opts = SolveOptions {
+        h: Some(1.0 / 128.0),
+        domain: Domain::Fixed,
+        ..Default::default()
+    };
+    let t = solve(&scene, &opts).unwrap().timings;
+    let phases = t.kernel + t.assembly + t.iteration;
+    assert!(t.kernel > 0.0 && phases > 0.8 * t.total, "{t:?}");
 }

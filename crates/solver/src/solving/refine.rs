@@ -548,9 +548,15 @@ pub fn run_from(
     levels.clear();
     // Every grid the refinement considers is checked against the memory
     // budget with its K_* table's transient, before anything is built.
+    // The check builds the factored K_* part into the cache (the solve then
+    // takes it from there): its seconds are the kernel's.
+    let checking = std::cell::Cell::new(0.0);
     let checked = |h: f64| -> Result<Grid> {
         let grid = grid_for(h)?;
-        Operator::check_fits(scene, &grid, opts.kernel_tol(), &opts.cache)?;
+        let t = Instant::now();
+        let fits = Operator::check_fits(scene, &grid, opts.kernel_tol(), &opts.cache);
+        checking.set(checking.get() + t.elapsed().as_secs_f64());
+        fits?;
         Ok(grid)
     };
     let considered = |h: f64| -> Result<Grid> {
@@ -592,6 +598,7 @@ pub fn run_from(
         check(&sol)?;
         levels.push(sol.clone());
         add(&mut hist.timings, &sol.timings);
+        hist.timings.kernel += checking.replace(0.0);
         hist.attempts.extend(sol.attempts.iter().cloned());
         // The unknown of the load: P under displacement control, delta under force control.
         let value = match scene.load {
