@@ -174,9 +174,8 @@ class Solution(_core.Solution):
     levels : list of (h, P) per grid solved ((h, delta) under force control).
     kernel_tol, residual_tol : float, the kernel and iteration tolerances used.
     timings : dict of seconds (kernel, assembly, iteration, total).
-    products : dict, the operator products on the finest grid: ``total``, and
-        ``mirror``, those of a pressure even in y (a centred punch: half the
-        transforms along x and of the ``K_*`` products, the same to rounding).
+    products : dict, the operator products on the finest grid and the savings
+        the scene allowed in them (the Rust ``Products``: its docs list them).
     no_contact : bool, True when the punch does not touch.
     """
 

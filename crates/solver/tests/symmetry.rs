@@ -55,3 +55,37 @@ fn a_centred_punch_uses_the_mirror_and_agrees_with_an_uncentred_one() {
         eprintln!("{face:?}: {prod:?} {o:?} rel {rel:e}");
     }
 }
+
+/// The exact zero of `K_*`'s contribution beyond the contact's reach: on the
+/// paper's `S` (`|x| <= 0.5`) Table 1's contact (`|x| <= 0.41`) leaves whole
+/// columns of zero pressure, which the `K_*` sums skip and the solution
+/// counts; the half-space has no `K_*` and skips nothing. The sums with and
+/// without the skip are the same (exact zeros), which the operator's own
+/// tests check against its dense matrix.
+#[test]
+fn columns_beyond_the_contact_are_skipped_and_counted() {
+    use wedgecontact_solver::Domain;
+    let opts = SolveOptions {
+        h: Some(1.0 / 64.0),
+        domain: Domain::Fixed,
+        ..Default::default()
+    };
+    let sol = solve(&Scene::table1(Face::Clamped, 0.0), &opts).unwrap();
+    let nx = sol.x.len();
+    let zero: usize = (0..nx)
+        .filter(|&k| (0..sol.y.len()).all(|j| sol.pressure[j * nx + k] == 0.0))
+        .count();
+    let p = sol.products;
+    assert!(zero >= 8, "{zero} zero columns");
+    // The final products see (about) the final contact; the first ones a
+    // smaller or larger one: on average some, and never more than all zero columns.
+    assert!(
+        p.skipped_columns > 0 && p.skipped_columns <= p.total * nx,
+        "{p:?}"
+    );
+    let half = Scene {
+        lam: f64::INFINITY,
+        ..Scene::table1(Face::Clamped, 0.0)
+    };
+    assert_eq!(solve(&half, &opts).unwrap().products.skipped_columns, 0);
+}

@@ -61,9 +61,9 @@ fn unphase(f: usize, z: f64) -> C64 {
     }
 }
 
-/// Two counters; a clone starts at zero (it is another operator's count).
+/// Counters; a clone starts at zero (it is another operator's count).
 #[derive(Debug, Default)]
-struct Counts([AtomicUsize; 2]);
+struct Counts([AtomicUsize; 3]);
 
 impl Clone for Counts {
     fn clone(&self) -> Self {
@@ -72,7 +72,7 @@ impl Clone for Counts {
 }
 
 impl std::ops::Deref for Counts {
-    type Target = [AtomicUsize; 2];
+    type Target = [AtomicUsize; 3];
     fn deref(&self) -> &Self::Target {
         &self.0
     }
@@ -112,7 +112,8 @@ pub struct Operator {
     norm_inf: f64,
     /// The products' buffers, reused ([`Pool`]).
     buffers: Pool<Buffers>,
-    /// Products `[general, mirror-even]`.
+    /// Products `[general, mirror-even]`, and the columns of `q` the `K_*`
+    /// sums skipped (summed over the products).
     products: Counts,
     /// Seconds spent in the kernel crate (`K_*` table).
     pub kernel_seconds: f64,
@@ -420,6 +421,9 @@ impl Operator {
         // Columns of q that vanish have zero spectra: the sums skip them in
         // whole lanes of four ([`dot2`]), adding only exact zeros less.
         let (klo, khi) = lanes(nx, |k| (0..ny).any(|j| q[j * nx + k] != 0.0));
+        if self.kstar.is_some() {
+            self.products[2].fetch_add(nx - (khi - klo), Ordering::Relaxed);
+        }
         let yr = &mut cy[..if dense.is_none() { ny * 2 * nx } else { 0 }];
         let (sre, sim) = (&*sre, &*sim);
         chunks_fft(par, &self.fx, yr, 2 * nx, |w, f, out| {
@@ -491,8 +495,17 @@ impl Operator {
     /// Products so far `(general, mirror-even)` (see [`Operator::apply`]);
     /// a clone starts at zero.
     pub fn mirror_products(&self) -> (usize, usize) {
-        let [a, b] = &*self.products;
+        let [a, b, _] = &*self.products;
         (a.load(Ordering::Relaxed), b.load(Ordering::Relaxed))
+    }
+
+    /// Columns `x = x_k` of `q` skipped by the `K_*` sums so far, summed over
+    /// the products: where `q` vanishes on whole columns (beyond the
+    /// contact's reach along x, in lanes of four) their spectra are exact
+    /// zeros, and so is their contribution. 0 without `K_*`; a clone starts
+    /// at zero.
+    pub fn skipped_columns(&self) -> usize {
+        self.products[2].load(Ordering::Relaxed)
     }
 
     /// `C q` as a new vector.

@@ -42,6 +42,11 @@ pub struct Products {
     /// and base are even): half the transforms along x and half the `K_*`
     /// products, the result the general one's to rounding.
     pub mirror: usize,
+    /// Columns `x = x_k` (of the grid's `nx` per product) that the `K_*`
+    /// sums skipped, summed over the products: those where the pressure
+    /// vanishes beyond the contact's reach along x contribute exact zeros.
+    /// 0 without `K_*` (the half-space, Problem C at 180 degrees).
+    pub skipped_columns: usize,
 }
 
 /// A converged contact solution on the finest grid used.

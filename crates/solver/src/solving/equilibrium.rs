@@ -585,6 +585,7 @@ pub fn solve_grid(
             Products {
                 total: general + mirror,
                 mirror,
+                skipped_columns: inner.op.skipped_columns(),
             }
         },
     })
