@@ -413,11 +413,8 @@ impl History {
 /// a few grids), and it assumes
 /// the fastest of theory's order, the order of the last two differences and
 /// that of the last two estimates: never a rate the measured sequence beats.
-///
-/// `grid_for` checks the next grid exactly (building its `K_*` part, which
-/// that grid's solve then takes from the cache); `may_fit` checks the target
-/// grid building nothing ([`Operator::may_fit`]): the refinement may never
-/// reach it.
+/// `grid_for` checks the next grid exactly (building the `K_*` part its solve
+/// then takes from the cache); `may_fit` the target, building nothing.
 fn unreachable(
     grid_for: &dyn Fn(f64) -> Result<Grid>,
     may_fit: &dyn Fn(f64) -> Result<Grid>,
