@@ -31,8 +31,10 @@ coated (``A = 0.3``) clamped and the bare free scenes at ``h = 1/1024``. Each
 child reports its wall time, the solver's timings, iterations, ``P``, the
 error estimate and its peak memory (``VmHWM`` minus ``VmRSS`` before the
 solve: ``ru_maxrss`` would hold the parent's RSS at the fork). The load
-average is recorded before and after each run. Tamaas runs in the same
-process series on the half-space at the sizes it takes, when installed.
+average is recorded before and after each run. Tamaas (the ``bench``
+extra), when installed, solves the Hertz half-space on the same grids in the
+same run, fresh processes, up to ``h = 1/--tamaas-max-k`` (default 512: its
+solve grows faster than N, 11 s at 1/256).
 Writes ``OUT/scale_large.json``, ``OUT/scale_large.md`` and
 ``OUT/scale_chart.png`` (time and memory against N with an ``N log N``
 line); ``--from-json`` re-renders.
@@ -54,6 +56,7 @@ the coated sliding scene at ``h = 1/32``) is bit-identical.
 from __future__ import annotations
 
 import argparse
+import importlib.util
 import json
 import os
 import statistics
@@ -294,7 +297,7 @@ def edge(h: float) -> None:
         )
 
 
-def large(max_k: int, repeat: int, out: str) -> None:
+def large(max_k: int, repeat: int, out: str, tamaas_max_k: int = 512) -> None:
     """The bare clamped scene on the paper's rectangle up to h = 1/max_k, fresh processes."""
     ks = [k for k in (16, 32, 64, 128, 256, 512, 1024, 2048) if k <= max_k]
     rows: List[Dict[str, Any]] = []
@@ -329,22 +332,27 @@ def large(max_k: int, repeat: int, out: str) -> None:
         n = repeat if k <= 512 else (min(repeat, 2) if k <= 1024 else 1)
         rows.append(run("clamped", k, 0.0, n))
     extra = [run("clamped", 1024, 0.3, 1), run("free", 1024, 0.0, 1)] if max_k >= 1024 else []
-    tamaas: Dict[str, Any] = {"installed": False, "rows": []}
-    try:
-        import tamaas
-
-        tamaas["installed"] = True
-        for k in ks:
-            tamaas["rows"].append(dict(child(CHILD_TAMAAS, [str(k)]), k=k))
-    except ImportError as exc:
-        tamaas["reason"] = str(exc)
+    peer: Dict[str, Any] = {"installed": False, "rows": []}
+    if importlib.util.find_spec("tamaas") is None:
+        peer["reason"] = "no module named tamaas"
+    else:
+        peer["installed"] = True
+        for k in (k for k in ks if k <= tamaas_max_k):
+            load0 = os.getloadavg()[0]
+            r = dict(child(CHILD_TAMAAS, [str(k)]), k=k, load=[load0, os.getloadavg()[0]])
+            print(
+                f"tamaas   h=1/{k:<5} N={r['nodes']:8d} wall {r['wall']:8.2f} s "
+                f"peak {r['peak_mib']:.0f} MiB load {r['load'][0]:.1f}-{r['load'][1]:.1f}",
+                file=sys.stderr,
+            )
+            peer["rows"].append(r)
     data = {
         "max_k": max_k,
         "repeat": repeat,
         "cpus": os.cpu_count(),
         "rows": rows,
         "extra": extra,
-        "tamaas": tamaas,
+        "tamaas": peer,
     }
     os.makedirs(out, exist_ok=True)
     with open(os.path.join(out, "scale_large.json"), "w") as f:
@@ -394,6 +402,24 @@ def render_large(d: Dict[str, Any], out: str) -> None:
     tm = d["tamaas"]
     if not tm["installed"]:
         lines.append(f"- Tamaas: not installed on this machine ({tm.get('reason', '')}); skipped.")
+    else:
+        lines += [
+            "",
+            "Tamaas in the same run (`PolonskyKeerRey`, non-periodic `dcfft`, the Hertz "
+            "half-space on the same grid, one solve, tolerance 1e-10), each a fresh process:",
+            "",
+            "| h | nodes N | Tamaas wall [s] | peak [MiB] | ours (3 grids) [s] | Tamaas / ours |",
+            "|---|---|---|---|---|---|",
+        ]
+        for r in tm["rows"]:
+            ours = ref.get(r["k"])
+            ratio = f"{r['wall'] / ours['wall']:.3g}" if ours else "-"
+            lines.append(
+                f"| 1/{r['k']} | {r['nodes']} | {r['wall']:.3g} | {r['peak_mib']:.0f} "
+                f"| {ours['wall']:.3g} | {ratio} |"
+                if ours
+                else f"| 1/{r['k']} | {r['nodes']} | {r['wall']:.3g} | {r['peak_mib']:.0f} | - | - |"
+            )
     lines.append("")
     with open(os.path.join(out, "scale_large.md"), "w") as f:
         f.write("\n".join(lines))
@@ -529,6 +555,12 @@ def main() -> None:
     g.add_argument("--repeat", type=int, default=3)
     g.add_argument("--out", default=os.path.join("docs", "study"))
     g.add_argument("--from-json", help="re-render OUT from a scale_large.json")
+    g.add_argument(
+        "--tamaas-max-k",
+        type=int,
+        default=512,
+        help="Tamaas's finest grid (its solve took 11 s at 1/256 and grows faster than N)",
+    )
     pa = sub.add_parser("pair")
     pa.add_argument("--base", required=True, help="directory put first on PYTHONPATH")
     pa.add_argument("--k", type=int, default=1024)
@@ -549,7 +581,7 @@ def main() -> None:
             with open(args.from_json) as f:
                 render_large(json.load(f), args.out)
         else:
-            large(args.max_k, args.repeat, args.out)
+            large(args.max_k, args.repeat, args.out, args.tamaas_max_k)
     elif args.cmd == "edge":
         edge(1.0 / args.k)
     elif args.cmd == "pair":

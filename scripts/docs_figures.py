@@ -149,7 +149,17 @@ def _scale_large() -> Dict[str, str]:
         out[f"{name}_s"] = g3(r["wall"])
         out[f"{name}_mib"] = f"{r['peak_mib']:.0f}"
         out[f"{name}_iterations"] = str(r["iterations"])
-    out["large_tamaas"] = "ran" if d["tamaas"]["installed"] else "not installed (skipped)"
+    tm = d["tamaas"]
+    if tm["installed"] and tm["rows"]:
+        last = max(tm["rows"], key=lambda r: r["k"])
+        ours = by_k[last["k"]]
+        out["large_tamaas"] = (
+            f"at h = 1/{last['k']} ({last['nodes']:,} nodes) Tamaas's Hertz half-space took "
+            f"{g3(last['wall'])} s against our {g3(ours['wall'])} s for the wedge "
+            f"({g3(last['wall'] / ours['wall'])}x)"
+        ).replace(",", " ")
+    else:
+        out["large_tamaas"] = "not installed (skipped)"
     return out
 
 
