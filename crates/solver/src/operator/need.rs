@@ -14,6 +14,20 @@ use crate::base::memory;
 use crate::geometry::grid::Grid;
 use crate::model::scene::Scene;
 
+/// How [`Operator::need`] counts the `K_*` part.
+#[derive(Clone, Copy)]
+enum Count {
+    /// Exactly: the factored part built (into the cache) where the radial
+    /// proxy may hold, to know whether it does; else the dense form.
+    Built,
+    /// The dense form with the rectangle moved this far from the edge
+    /// (near the edge the proxy does not hold), built nothing.
+    Shifted(f64),
+    /// A lower bound, built nothing: the proxy's attempts where it may hold
+    /// (or the dense form where that is smaller).
+    Bound,
+}
+
 impl Operator {
     /// Bytes one grid needs at least, whatever the scene
     /// ([`memory::operator_bytes`]: `C_R` and the iteration, a half-space).
@@ -35,7 +49,7 @@ impl Operator {
         kernel_tol: f64,
         cache: &KernelCache,
     ) -> Result<usize> {
-        Self::need(scene, grid, kernel_tol, cache, None)
+        Self::need(scene, grid, kernel_tol, cache, Count::Built)
     }
 
     /// Bytes of the `K_*` part on `grid` held in `cache` (0 when none is).
@@ -63,15 +77,13 @@ impl Operator {
         (radii, dz)
     }
 
-    /// [`Operator::bytes_for`]; with the rectangle moved `shift` away from
-    /// the edge, the dense form's need, built nothing (near the edge the
-    /// proxy does not hold).
+    /// The bytes of a solve on `grid`, counted as `how` says.
     fn need(
         scene: &Scene,
         grid: &Grid,
         kernel_tol: f64,
         cache: &KernelCache,
-        shift: Option<f64>,
+        how: Count,
     ) -> Result<usize> {
         let (nx, ny) = (grid.nx, grid.ny);
         let work = memory::working_bytes(nx, ny, scene.compliance > 0.0);
@@ -83,17 +95,25 @@ impl Operator {
         if wedge.is_zero() {
             return Ok(half);
         }
-        let (radii, dz) = Self::radii(scene, grid, shift.unwrap_or(0.0));
-        if shift.is_none() {
-            if let Some(p) =
-                Self::factored(&wedge, grid, (&radii, &dz), cache, Par::Rayon, (work, None))?
-            {
-                let n = p.degree().unwrap_or(usize::MAX);
-                let attempts = wedge.proxy_bytes_to(&radii, &dz, n).unwrap_or(0);
-                return Ok(half + p.bytes().max(attempts));
+        let shift = if let Count::Shifted(d) = how { d } else { 0.0 };
+        let (radii, dz) = Self::radii(scene, grid, shift);
+        let dense = || Self::dense_need(&wedge, grid, (&radii, &dz), work);
+        match how {
+            Count::Built => {
+                if let Some(p) =
+                    Self::factored(&wedge, grid, (&radii, &dz), cache, Par::Rayon, (work, None))?
+                {
+                    let n = p.degree().unwrap_or(usize::MAX);
+                    let attempts = wedge.proxy_bytes_to(&radii, &dz, n).unwrap_or(0);
+                    return Ok(half + p.bytes().max(attempts));
+                }
+                Ok(dense())
             }
+            Count::Shifted(_) => Ok(dense()),
+            Count::Bound => Ok(wedge
+                .proxy_bytes(&radii, &dz)
+                .map_or_else(dense, |a| dense().min(half.saturating_add(a)))),
         }
-        Ok(Self::dense_need(&wedge, grid, (&radii, &dz), work))
     }
 
     /// Bytes of the dense form on `grid`: `C_R` and the working set beside
@@ -161,7 +181,7 @@ impl Operator {
         kernel_tol: f64,
         cache: &KernelCache,
     ) -> Result<()> {
-        let bytes = Self::need(scene, grid, kernel_tol, cache, None)?;
+        let bytes = Self::need(scene, grid, kernel_tol, cache, Count::Built)?;
         if bytes <= memory::MEMORY_BUDGET {
             return Ok(());
         }
@@ -177,23 +197,7 @@ impl Operator {
     /// predicted took 95 of the 101 s of Table 1's bare sliding row at
     /// `tol = 1e-5`.)
     pub fn may_fit(scene: &Scene, grid: &Grid, kernel_tol: f64, cache: &KernelCache) -> Result<()> {
-        let (nx, ny) = (grid.nx, grid.ny);
-        let work = memory::working_bytes(nx, ny, scene.compliance > 0.0);
-        let half = memory::cr_bytes(nx, ny, true) + work;
-        let bytes = if scene.is_half_space() {
-            half
-        } else {
-            let wedge = cache.wedge(scene, kernel_tol)?;
-            if wedge.is_zero() {
-                half
-            } else {
-                let (radii, dz) = Self::radii(scene, grid, 0.0);
-                let dense = Self::dense_need(&wedge, grid, (&radii, &dz), work);
-                wedge
-                    .proxy_bytes(&radii, &dz)
-                    .map_or(dense, |a| dense.min(half.saturating_add(a)))
-            }
-        };
+        let bytes = Self::need(scene, grid, kernel_tol, cache, Count::Bound)?;
         if bytes <= memory::MEMORY_BUDGET {
             return Ok(());
         }
@@ -216,8 +220,9 @@ impl Operator {
         let nearest = scene.lam + grid.rect.x_lo;
         // The smallest shift of the rectangle away from the edge that fits
         // (the need falls as the nearest node moves out): doubling, then bisection.
-        let fits =
-            |d: f64| Self::need(scene, grid, kernel_tol, cache, Some(d)).is_ok_and(|b| b <= budget);
+        let fits = |d: f64| {
+            Self::need(scene, grid, kernel_tol, cache, Count::Shifted(d)).is_ok_and(|b| b <= budget)
+        };
         let mut hi = nearest.max(1e-12);
         while !fits(hi) && hi < 1e6 {
             hi *= 2.0;
