@@ -150,6 +150,18 @@ print(json.dumps({"wall": time.perf_counter() - t0, "nodes": nx * ny,
 """
 
 
+def pyplot() -> Any:
+    """matplotlib's pyplot on the Agg backend, or None when it is not installed."""
+    try:
+        import matplotlib
+
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError:
+        return None
+    return plt
+
+
 def child(code: str, args: List[str], env: Optional[Dict[str, str]] = None) -> Dict[str, Any]:
     out = subprocess.run(
         [sys.executable, "-c", code, *args],
@@ -245,12 +257,8 @@ def render(series: Dict[str, List[Dict[str, Any]]], base: float, max_k: int, out
     with open(os.path.join(out, "scale.json"), "w") as f:
         json.dump({"baseline_rss_mib": base, "max_k": max_k, "series": series}, f, indent=1)
     print("\n".join(lines))
-    try:
-        import matplotlib
-
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-    except ImportError:
+    plt = pyplot()
+    if plt is None:
         return
     fig, ax = plt.subplots(1, 2, figsize=(11, 4.4))
     for c, (face, rows) in enumerate(series.items()):
@@ -424,12 +432,8 @@ def render_large(d: Dict[str, Any], out: str) -> None:
     with open(os.path.join(out, "scale_large.md"), "w") as f:
         f.write("\n".join(lines))
     print("\n".join(lines))
-    try:
-        import matplotlib
-
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-    except ImportError:
+    plt = pyplot()
+    if plt is None:
         return
     fig, ax = plt.subplots(1, 2, figsize=(11, 4.4))
     n = np.array([r["nodes"] for r in rows], dtype=float)

@@ -225,13 +225,7 @@ impl KernelCache {
         (room, peak): (usize, usize),
         build: impl FnOnce() -> Result<Option<KStarPart>>,
     ) -> Result<Option<Arc<KStarPart>>> {
-        let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<u64>>();
-        let key = (
-            wedge_key(wedge.face(), wedge.alpha(), wedge.nu(), wedge.options().tol),
-            dense,
-            bits(radii),
-            bits(dz),
-        );
+        let key = part_key(wedge, (dense, radii, dz));
         let pick = |e: &Entry| match e {
             Entry::Part(k, p) if *k == key => Some(p.clone()),
             _ => None,
@@ -254,13 +248,7 @@ impl KernelCache {
     /// Bytes of the part of `wedge` on the grid of `radii` and `dz` in the
     /// form `dense` held now (0 when none is).
     pub(crate) fn held(&self, wedge: &Wedge, (dense, radii, dz): (bool, &[f64], &[f64])) -> usize {
-        let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<u64>>();
-        let key = (
-            wedge_key(wedge.face(), wedge.alpha(), wedge.nu(), wedge.options().tol),
-            dense,
-            bits(radii),
-            bits(dz),
-        );
+        let key = part_key(wedge, (dense, radii, dz));
         self.lock()
             .entries
             .iter()
@@ -270,6 +258,17 @@ impl KernelCache {
             })
             .sum()
     }
+}
+
+/// The key of the part of `wedge` on the grid of `radii` and `dz` in the form `dense`.
+fn part_key(wedge: &Wedge, (dense, radii, dz): (bool, &[f64], &[f64])) -> PartKey {
+    let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<u64>>();
+    (
+        wedge_key(wedge.face(), wedge.alpha(), wedge.nu(), wedge.options().tol),
+        dense,
+        bits(radii),
+        bits(dz),
+    )
 }
 
 fn wedge_key(face: Face, alpha: f64, nu: f64, tol: f64) -> WedgeKey {
