@@ -368,11 +368,16 @@ impl Dd {
 /// `a = j/64 + r` with `|r| <= 1/128` (`r` exact), `sin`/`cos` of `j/64` from
 /// `SINCOS_TABLE`, and of `r` by short Taylor series whose leading terms
 /// (`r`, `1 - r^2/2`) are kept exactly.
+#[inline(always)]
 pub(crate) fn sincos_dd(a: f64) -> (Dd, Dd) {
-    let j = (a * 64.0 + 0.5) as usize;
-    let (sh, sl, ch, cl) = SINCOS_TABLE[j.min(SINCOS_TABLE.len() - 1)];
+    // j = round(64 a) by the 1.5 * 2^52 trick (no float-to-integer
+    // conversion, so a loop of calls vectorises, the table read a gather).
+    const MAGIC: f64 = 6_755_399_441_055_744.0;
+    let t = a * 64.0 + MAGIC;
+    let j = (t.to_bits().wrapping_sub(MAGIC.to_bits()) as usize).min(SINCOS_TABLE.len() - 1);
+    let (sh, sl, ch, cl) = SINCOS_TABLE[j];
     // Exact (Sterbenz: a and j/64 within a factor 2 for j >= 1; r = a for j = 0).
-    let r = a - j as f64 / 64.0;
+    let r = a - (t - MAGIC) / 64.0;
     let (r2h, r2l) = two_prod(r, r);
     // sin r = r + r^3 (-1/6 + r^2/120 - r^4/5040 + r^6/362880), cos r =
     // 1 - r^2/2 + r^4 (1/24 - r^2/720 + r^4/40320): truncation < 3e-28.

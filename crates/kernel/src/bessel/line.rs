@@ -15,7 +15,10 @@
 //! For `x >= nu` the choice `eps = acos(nu/x)` puts the line through the
 //! saddle `t = i asin(nu/x)` along its steepest-descent direction (`a = 0`):
 //! the integrand is Gaussian-like with a mild cubic phase and no
-//! cancellation. Near the turning point (`eps -> 0`) eps is kept at
+//! cancellation. `acos` is taken to 2.2e-8 (`vmath::acos_approx`): the
+//! formula is exact for every `eps`, and `E` is stationary at the saddle, so
+//! the line passes a little off it at no cost (`|a| <~ 3e-5`, formed exactly).
+//! Near the turning point (`eps -> 0`) eps is kept at
 //! `>= EPS_SCALE nu^{-1/3}`, the Airy scale of the merging saddles, which
 //! costs a factor `e^{nu (eps - sin eps)} <~ 1.3` (x >= nu) or
 //! `e^{E} <~ 25` (x < nu, band: `E ~ z + 1/6` with `z = (nu - x) nu^{-1/3}`,
@@ -24,13 +27,19 @@
 //! Step: the integrand is entire; shifting the rule's contour by `+-i d`
 //! (`d < eps`) grows it by `e^{G(d)}`, `G(d) = max E(eps -+ d) - E(eps)`, so the
 //! trapezoid error is ~`e^{G(d) - 2 pi d / h}`: `h = 2 pi d / (39 + G(d))`
-//! with `d = min(8.8 / sqrt(p), 0.9 eps)`. Truncation at `p (ch s - 1) = 40 + E^+`.
+//! with `d = min(8.8 / sqrt(p), 0.9 eps)`. Truncation at `p (ch s - 1) = 40 + E^+`
+//! (`s_max = acosh` of it by `vmath::ln_approx`, rounded up).
 //! `G(d) = p (1 - cos d) + |nu d - q sin d|` is formed directly (one
 //! `sin_cos`, no cancellation of the large `E`); `sh s_max` is
 //! `sqrt(ch^2 s_max - 1)`. `E` (up to ~1500 in size) and `a` are formed in
 //! double-double (`sin eps`, `cos eps` by `dd::sincos_dd`). Typically 12-60
-//! nodes. Cost: ~340 ns per value for `x >= nu` (about half in the node
-//! loop), ~600 ns in the band (two thirds in the node loop).
+//! nodes.
+//!
+//! Setup (`rule`): branch-free and without libm, so that a batch forms the
+//! rules of 8 points in one vectorised pass (`rule_lanes`, same bits as one
+//! at a time). Formed one point at a time with libm's `acos`, `cbrt` and
+//! `acosh`, it was about half the region's time; now about a fifth
+//! (`examples/bessel_profile.rs`, perf).
 //!
 //! Node loop: 8 independent partial sums over the nodes with the
 //! branch-free `exp`/`cos` of `vmath.rs` (~2 ulp each; the Horner steps,
@@ -105,40 +114,119 @@ fn cm1_shm(s: f64) -> (f64, f64) {
     }
 }
 
-/// `e^{pi nu/2} K_{i nu}(x)` on the line `Im t = pi/2 - eps` (see module docs).
-pub(crate) fn ks_line(nu: f64, x: f64, eps: f64) -> f64 {
+/// The rule at one point (see module docs): the nodes `1..=n` (`1..=k_small`
+/// with `s < 1`; counts held as doubles, so that [`rule_lanes`] vectorises),
+/// the step `h`, the integrand's `p`, `q`, `a`, `E = e_hi + e_lo`, and the
+/// largest phase (libm beyond [`vmath::COS_MAX`]).
+#[derive(Clone, Copy, Debug, Default)]
+struct Rule {
+    k_small: f64,
+    n: f64,
+    h: f64,
+    p: f64,
+    q: f64,
+    a: f64,
+    e_hi: f64,
+    e_lo: f64,
+    phase_max: f64,
+}
+
+/// The line's `eps` and the [`Rule`] at `(nu, x)`: `eps = nu^{-1/3}` (the
+/// Airy scale, at most `pi/2`) in the band, `max(acos(nu/x), nu^{-1/3})` on
+/// the line. Branch-free and without libm or conversions, so that a loop of
+/// calls vectorises; called only through [`simd_fn!`](vmath::simd_fn) (the
+/// cube root uses the fused [`vmath::exp`]), it gives the same bits alone
+/// and in [`rule_lanes`], on every width. `acos` is [`vmath::acos_approx`]
+/// (to 2.2e-8): any `eps` gives the exact integral, and `E` is stationary in
+/// `eps` at the saddle, so a line a little off it costs nothing in accuracy.
+#[inline(always)]
+fn rule(nu: f64, x: f64, band: bool) -> Rule {
+    // nu^{-1/3} >= pi/2 below nu = 0.258: the cap, whatever the clamp.
+    let cbrt_inv = vmath::exp(-vmath::ln_approx(nu.max(0.25)) * (1.0 / 3.0));
+    let eps_min = (EPS_SCALE * cbrt_inv).min(std::f64::consts::FRAC_PI_2);
+    let eps_line = vmath::acos_approx((nu / x).min(1.0)).max(eps_min);
+    let eps = if band { eps_min } else { eps_line };
     let (sin_e, cos_e) = sincos_dd(eps);
     let p = x * sin_e.hi;
     let q = x * cos_e.hi;
     let a = (Dd::from_f64(nu) - cos_e.mul_f64(x)).to_f64();
     let big_e = Dd::prod(nu, eps) - sin_e.mul_f64(x);
-    let e0 = big_e.hi;
     let d = (8.8 / p.sqrt()).min(0.9 * eps);
     // G(d) = max E(eps -+ d) - E(eps) = p (1 - cos d) + |nu d - q sin d|.
-    // Only the step depends on it: vmath's (inlined, no libm call; unfused,
-    // since this scalar code is not dispatched).
     let (sd, cd) = vmath::sin_cos_unfused(d);
     let g = (p * (1.0 - cd) + (nu * d - q * sd).abs()).max(0.0);
     let h = 2.0 * std::f64::consts::PI * d / (39.0 + g);
-    let ch_max = 1.0 + (40.0 + e0.max(0.0)) / p;
-    let s_max = ch_max.acosh();
-    let n = vmath::ceil_usize(s_max / h);
-    // Nodes 1..=k_small have s < 1 (series for ch - 1, sh - s).
-    let mut k_small = ((1.0 / h) as usize).min(n);
-    while k_small > 0 && k_small as f64 * h >= 1.0 {
-        k_small -= 1;
+    // Truncation where p (ch s - 1) = 40 + E^+: s_max = acosh(1 + c1), by an
+    // upper bound (ln_approx errs by <= 1e-15 relative; the margin 1e-12).
+    let c1 = (40.0 + big_e.hi.max(0.0)) / p;
+    let sh_max = (c1 * (c1 + 2.0)).sqrt();
+    let s_max = vmath::ln_approx(1.0 + c1 + sh_max) * (1.0 + 1e-12);
+    let n = vmath::ceil_f(s_max / h);
+    // Nodes 1..=k_small have s = k h < 1 (series for ch - 1, sh - s):
+    // floor(1/h) is that count or one off either way.
+    let k = vmath::floor_f(1.0 / h);
+    let k = if k * h >= 1.0 { (k - 1.0).max(0.0) } else { k };
+    let k = if (k + 1.0) * h < 1.0 { k + 1.0 } else { k };
+    Rule {
+        k_small: k.min(n),
+        n,
+        h,
+        p,
+        q,
+        a,
+        e_hi: big_e.hi,
+        e_lo: big_e.lo,
+        phase_max: a.abs() * s_max + q.abs() * sh_max,
     }
-    while k_small < n && (k_small + 1) as f64 * h < 1.0 {
-        k_small += 1;
+}
+
+vmath::simd_fn! {
+    /// [`rule`] at one point.
+    fn rule_one(nu: f64, x: f64, band: bool) -> Rule {
+        rule(nu, x, band)
     }
-    // sh s_max = sqrt(ch_max^2 - 1).
-    let phase_max = a.abs() * s_max + q.abs() * ((ch_max - 1.0) * (ch_max + 1.0)).sqrt();
-    let sum = if phase_max <= vmath::COS_MAX {
-        0.5 + node_sum(k_small, n, h, p, q, a)
+}
+
+vmath::simd_fn! {
+    /// [`rule`] at [`LANES`] points at once (the same bits as one at a time).
+    fn rule_lanes(nu: &[f64; LANES], x: &[f64; LANES], band: &[bool; LANES]) -> [Rule; LANES] {
+        let mut out = [Rule::default(); LANES];
+        // An indexed loop (not array::from_fn, which was not inlined and
+        // kept the loop scalar).
+        #[allow(clippy::needless_range_loop)]
+        for j in 0..LANES {
+            out[j] = rule(nu[j], x[j], band[j]);
+        }
+        out
+    }
+}
+
+/// `e^{pi nu/2} K_{i nu}(x)` by the rule `r`.
+#[inline]
+fn ks_rule(r: &Rule) -> f64 {
+    let (k_small, n) = (r.k_small as usize, r.n as usize);
+    let sum = if r.phase_max > vmath::COS_MAX {
+        nodes_libm(n, r.h, r.p, r.q, r.a)
     } else {
-        nodes_libm(n, h, p, q, a)
+        0.5 + node_sum(k_small, n, r.h, r.p, r.q, r.a)
     };
-    e0.exp() * (1.0 + big_e.lo) * h * sum
+    r.e_hi.exp() * (1.0 + r.e_lo) * r.h * sum
+}
+
+/// `e^{pi nu/2} K_{i nu}(x)` on the line `Im t = pi/2 - eps` (see module
+/// docs), with `eps` of the band (`band`) or of the line (see [`rule`]).
+pub(crate) fn ks_line(nu: f64, x: f64, band: bool) -> f64 {
+    ks_rule(&rule_one(nu, x, band))
+}
+
+/// [`ks_line`] at [`LANES`] points, their rules formed together (same bits).
+pub(crate) fn ks_line_lanes(
+    nu: &[f64; LANES],
+    x: &[f64; LANES],
+    band: &[bool; LANES],
+) -> [f64; LANES] {
+    let rules = rule_lanes(nu, x, band);
+    std::array::from_fn(|j| ks_rule(&rules[j]))
 }
 
 vmath::simd_fn! {
@@ -150,7 +238,7 @@ vmath::simd_fn! {
 
 /// Lanes of the node loop (independent partial sums, so the loop vectorises;
 /// the result does not depend on the machine's vector width).
-const LANES: usize = 8;
+pub(crate) const LANES: usize = 8;
 
 /// `ch s - 1` and `sh s - s` for `s < 1` by their series (Horner in `s^2`).
 #[inline(always)]
@@ -251,6 +339,64 @@ fn nodes_libm(n: usize, h: f64, p: f64, q: f64, a: f64) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Points of both kinds: the line (`x >= nu`, `x > 1`) and the band.
+    fn points() -> Vec<(f64, f64, bool)> {
+        let mut pts = Vec::new();
+        for i in 0..400 {
+            let nu = 1500.0 * (i as f64 / 399.0).powi(3);
+            pts.push((nu, (nu * 1.37).max(1.0 + i as f64 * 1e-3), false));
+            pts.push((nu, nu + 1.0 + (i % 13) as f64, false));
+            let z = 3.0 * (i % 17) as f64 / 16.0;
+            if nu > 2.0 {
+                pts.push((nu, (nu - z * nu.cbrt()).max(1.0 + 1e-9), true));
+            }
+        }
+        pts
+    }
+
+    /// The rule's node counts are those the loops need: `k_small` counts the
+    /// nodes `k h < 1` exactly, and `n h` reaches the truncation point
+    /// `p (ch s - 1) = 40 + E^+`.
+    #[test]
+    fn rule_counts_the_nodes_it_needs() {
+        for (nu, x, band) in points() {
+            let r = rule_one(nu, x, band);
+            let (k, n) = (r.k_small as usize, r.n as usize);
+            assert_eq!(r.k_small, k as f64);
+            assert_eq!(r.n, n as f64);
+            let below = (1..=n).filter(|&j| (j as f64) * r.h < 1.0).count();
+            assert_eq!(k, below, "nu = {nu}, x = {x}");
+            let s = n as f64 * r.h;
+            let need = 40.0 + r.e_hi.max(0.0);
+            assert!(
+                r.p * (s.cosh() - 1.0) >= need * (1.0 - 1e-12),
+                "nu = {nu}, x = {x}"
+            );
+            assert!(r.p * (((n - 1) as f64 * r.h).cosh() - 1.0) < need * 1.01);
+        }
+    }
+
+    /// Lanes of mixed kinds give each point's rule bit for bit.
+    #[test]
+    fn rule_lanes_match_single_rules() {
+        let pts = points();
+        for chunk in pts.chunks(LANES) {
+            let mut nu = [chunk[0].0; LANES];
+            let mut x = [chunk[0].1; LANES];
+            let mut band = [chunk[0].2; LANES];
+            for (j, &(n, v, b)) in chunk.iter().enumerate() {
+                (nu[j], x[j], band[j]) = (n, v, b);
+            }
+            let lanes = rule_lanes(&nu, &x, &band);
+            for j in 0..LANES {
+                let one = rule_one(nu[j], x[j], band[j]);
+                assert_eq!(format!("{:?}", lanes[j]), format!("{one:?}"));
+                let ks = ks_line_lanes(&nu, &x, &band)[j];
+                assert_eq!(ks.to_bits(), ks_line(nu[j], x[j], band[j]).to_bits());
+            }
+        }
+    }
 
     /// The run-time-dispatched sum (AVX-512 or AVX2 where the CPU has them)
     /// gives the same bits as the baseline build, and agrees with libm.

@@ -196,23 +196,11 @@ pub fn k_imag_scaled_unchecked(nu: f64, x: f64) -> f64 {
 /// [`k_imag_scaled_unchecked`] with its region already known.
 #[inline]
 fn scaled_in(r: Region, nu: f64, x: f64) -> f64 {
-    let eps_min = || (line::EPS_SCALE / nu.cbrt()).min(std::f64::consts::FRAC_PI_2);
     match r {
         Region::Far => asymptotic::ks_far(nu, x),
         Region::Series => series::ks_series(nu, x),
         Region::Saddle => saddle::ks_saddle(nu, x),
-        Region::Band => line::ks_line(nu, x, eps_min()),
-        Region::Line => {
-            // eps = max(acos(nu/x), eps_min); the cube root only where it can win.
-            let a = (nu / x).acos();
-            let s = line::EPS_SCALE;
-            let eps = if a * a * a * nu >= s * s * s {
-                a
-            } else {
-                a.max(eps_min())
-            };
-            line::ks_line(nu, x, eps)
-        }
+        Region::Band | Region::Line => line::ks_line(nu, x, r == Region::Band),
     }
 }
 
@@ -229,59 +217,106 @@ fn unscale_factor(nu: f64) -> f64 {
     (-0.5 * std::f64::consts::PI * nu).exp()
 }
 
+/// Points waiting to be evaluated [`LANES`] at a time: their index in the
+/// piece, `nu`, `x`, and what the lanes need besides (`T`).
+struct Queue<T: Copy> {
+    i: [usize; LANES],
+    nu: [f64; LANES],
+    x: [f64; LANES],
+    extra: [T; LANES],
+    len: usize,
+}
+
+/// Lanes of [`fill_piece`]'s queues (those of the series and of the line rule).
+const LANES: usize = series::LANES;
+const _: () = assert!(line::LANES == LANES);
+
+impl<T: Copy> Queue<T> {
+    fn new(fill: T) -> Self {
+        Queue {
+            i: [0; LANES],
+            nu: [0.0; LANES],
+            x: [0.0; LANES],
+            extra: [fill; LANES],
+            len: 0,
+        }
+    }
+
+    /// Queue a point; true when the queue is full.
+    fn push(&mut self, i: usize, nu: f64, x: f64, extra: T) -> bool {
+        let k = self.len;
+        (self.i[k], self.nu[k], self.x[k], self.extra[k]) = (i, nu, x, extra);
+        self.len += 1;
+        self.len == LANES
+    }
+
+    /// Evaluate the queued points by `f` and hand each `(index, nu, value)`
+    /// to `put`; a part-full queue is padded with copies of its first point
+    /// (whose values are dropped).
+    fn flush(
+        &mut self,
+        f: impl Fn(&[f64; LANES], &[f64; LANES], &[T; LANES]) -> [f64; LANES],
+        mut put: impl FnMut(usize, f64, f64),
+    ) {
+        if self.len == 0 {
+            return;
+        }
+        for j in self.len..LANES {
+            (self.nu[j], self.x[j], self.extra[j]) = (self.nu[0], self.x[0], self.extra[0]);
+        }
+        let ks = f(&self.nu, &self.x, &self.extra);
+        for ((&i, &n), v) in self.i.iter().zip(&self.nu).zip(ks).take(self.len) {
+            put(i, n, v);
+        }
+        self.len = 0;
+    }
+}
+
 /// Values `lo..lo + out.len()` of [`k_imag_batch`] (inputs already checked):
-/// the series points are queued and evaluated [`series::LANES`] at a time by
-/// [`series::ks_series_lanes`] (same bits as one at a time), the others one
-/// by one; `e^{-pi nu/2}` and the series' factors of `nu` alone
+/// the series points are queued and evaluated [`LANES`] at a time by
+/// [`series::ks_series_lanes`], the line and band points by
+/// [`line::ks_line_lanes`] (same bits as one at a time), the others one by
+/// one; `e^{-pi nu/2}` and the series' factors of `nu` alone
 /// ([`series::nu_part`]) are formed once per run of equal `nu`.
 fn fill_piece(nu: &[f64], x: &[f64], scaled: bool, lo: usize, out: &mut [f64]) {
-    const L: usize = series::LANES;
+    let len = out.len();
     // The factor e^{-pi nu/2} of the last nu (a grid repeats nu along x).
     let mut last = (f64::NAN, 0.0);
-    let mut value = |n: f64, ks: f64| {
-        if scaled {
-            return ks;
-        }
-        if n != last.0 {
-            last = (n, unscale_factor(n));
-        }
-        last.1 * ks
+    let mut put = |i: usize, n: f64, ks: f64| {
+        out[i] = if scaled {
+            ks
+        } else {
+            if n != last.0 {
+                last = (n, unscale_factor(n));
+            }
+            last.1 * ks
+        };
     };
-    let (mut qi, mut qn, mut qx) = ([0usize; L], [0.0; L], [0.0; L]);
     // The series' factors of the last nu (arg Gamma: nine atan at nu < 10).
     let mut part = (f64::NAN, series::nu_part(0.0));
-    let mut qp = [part.1; L];
-    let mut len = 0;
-    for i in 0..out.len() {
+    let mut sq = Queue::new(part.1);
+    let mut lq = Queue::new(false);
+    for i in 0..len {
         let (n, v) = (nu[lo + i].abs(), x[lo + i]);
-        let r = region(n, v);
-        if r == Region::Series {
-            if n != part.0 {
-                part = (n, series::nu_part(n));
-            }
-            (qi[len], qn[len], qx[len], qp[len]) = (i, n, v, part.1);
-            len += 1;
-            if len == L {
-                let ks = series::ks_series_lanes(&qn, &qx, &qp);
-                for j in 0..L {
-                    out[qi[j]] = value(qn[j], ks[j]);
+        match region(n, v) {
+            Region::Series => {
+                if n != part.0 {
+                    part = (n, series::nu_part(n));
                 }
-                len = 0;
+                if sq.push(i, n, v, part.1) {
+                    sq.flush(series::ks_series_lanes, &mut put);
+                }
             }
-        } else {
-            out[i] = value(n, scaled_in(r, n, v));
+            r @ (Region::Line | Region::Band) => {
+                if lq.push(i, n, v, r == Region::Band) {
+                    lq.flush(line::ks_line_lanes, &mut put);
+                }
+            }
+            r => put(i, n, scaled_in(r, n, v)),
         }
     }
-    if len > 0 {
-        // Pad with copies of the first queued point (their values are dropped).
-        for j in len..L {
-            (qn[j], qx[j], qp[j]) = (qn[0], qx[0], qp[0]);
-        }
-        let ks = series::ks_series_lanes(&qn, &qx, &qp);
-        for j in 0..len {
-            out[qi[j]] = value(qn[j], ks[j]);
-        }
-    }
+    sq.flush(series::ks_series_lanes, &mut put);
+    lq.flush(line::ks_line_lanes, &mut put);
 }
 
 /// `K_{i nu}(x)` for `nu >= 0`, `x > 0`, without validation.

@@ -575,9 +575,7 @@ mod tests {
                     }
                 }
                 let x = 0.5 * (lo + hi);
-                let eps =
-                    (super::super::line::EPS_SCALE / nu.cbrt()).min(std::f64::consts::FRAC_PI_2);
-                let band = super::super::line::ks_line(nu, x, eps);
+                let band = super::super::line::ks_line(nu, x, true);
                 let env = (2.0 * std::f64::consts::PI).sqrt()
                     * (nu * nu - x * x + nu.powf(4.0 / 3.0)).powf(-0.25);
                 let e = (ks_saddle(nu, x) - band).abs() / env;

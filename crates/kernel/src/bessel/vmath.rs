@@ -131,6 +131,29 @@ pub(crate) fn ceil_usize(v: f64) -> usize {
     n + usize::from((n as f64) < v)
 }
 
+/// `floor(v)` for `0 <= v < 2^51`, by the `1.5 * 2^52` rounding trick
+/// (vectorisable: no conversion, no libm call).
+#[inline(always)]
+pub(crate) fn floor_f(v: f64) -> f64 {
+    let t = (v + MAGIC) - MAGIC;
+    if t > v {
+        t - 1.0
+    } else {
+        t
+    }
+}
+
+/// `ceil(v)` for `0 <= v < 2^51`, as [`floor_f`].
+#[inline(always)]
+pub(crate) fn ceil_f(v: f64) -> f64 {
+    let t = (v + MAGIC) - MAGIC;
+    if t < v {
+        t + 1.0
+    } else {
+        t
+    }
+}
+
 /// Largest `|y|` for which [`cos`] is accurate (see the module docs).
 pub(crate) const COS_MAX: f64 = 524_288.0;
 
@@ -227,6 +250,60 @@ fn sin_cos_with<const FUSED: bool>(y: f64) -> (f64, f64) {
     (f64::from_bits(sv ^ sin_sign), f64::from_bits(cv ^ cos_sign))
 }
 
+/// `acos(r)` for `0 <= r <= 1`, to <= 2.2e-8 absolute: Abramowitz & Stegun
+/// 4.4.46, `sqrt(1 - r)` times a degree-7 polynomial. Plain operations only
+/// (no FMA), so a call gives the same bits in every build. For choosing a
+/// contour (the line rule's `eps`), where any value near the saddle is exact.
+#[inline(always)]
+pub(crate) fn acos_approx(r: f64) -> f64 {
+    const C: [f64; 8] = [
+        -0.001_262_491_1,
+        0.006_670_090_1,
+        -0.017_088_125_6,
+        0.030_891_881,
+        -0.050_174_304_6,
+        0.088_978_987_4,
+        -0.214_598_801_6,
+        1.570_796_305,
+    ];
+    let p = C[1..].iter().fold(C[0], |acc, &c| acc * r + c);
+    (1.0 - r).sqrt() * p
+}
+
+/// `2^52`.
+const TWO52: f64 = 4_503_599_627_370_496.0;
+
+/// `ln v` for normal `v >= 2^-1022`, to ~1e-15 relative to `max(|ln v|, 1)`:
+/// `v = 2^e m` with `m` in `[sqrt(1/2), sqrt 2)`, `ln m = 2 atanh u`,
+/// `u = (m - 1)/(m + 1)`, `|u| <= 0.1716`, by its series to `u^17`
+/// (truncation < 4e-16). Plain operations only (same bits in every
+/// build); for node counts, where a bound with a small margin is enough.
+#[inline(always)]
+pub(crate) fn ln_approx(v: f64) -> f64 {
+    const FRAC: u64 = (1 << 52) - 1;
+    let bits = v.to_bits();
+    let m = f64::from_bits((bits & FRAC) | (1023 << 52));
+    // The biased exponent as a double (2^52 + e + 1023), without a conversion.
+    let e = f64::from_bits((bits >> 52) | 0x4330_0000_0000_0000) - (TWO52 + 1023.0);
+    let big = m > std::f64::consts::SQRT_2;
+    let (m, e) = if big { (0.5 * m, e + 1.0) } else { (m, e) };
+    let u = (m - 1.0) / (m + 1.0);
+    let u2 = u * u;
+    const C: [f64; 9] = [
+        1.0 / 17.0,
+        1.0 / 15.0,
+        1.0 / 13.0,
+        1.0 / 11.0,
+        1.0 / 9.0,
+        1.0 / 7.0,
+        1.0 / 5.0,
+        1.0 / 3.0,
+        1.0,
+    ];
+    let p = C[1..].iter().fold(C[0], |acc, &c| acc * u2 + c);
+    e * std::f64::consts::LN_2 + 2.0 * u * p
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -290,5 +367,27 @@ mod tests {
             let y = (k as f64 - 0.5) * std::f64::consts::PI;
             assert!((cos(y) - y.cos()).abs() <= 3.0 * f64::EPSILON * 1e-3_f64.max(y.cos().abs()));
         }
+    }
+
+    #[test]
+    fn setup_functions_meet_their_bounds() {
+        let mut worst = [0.0_f64; 3];
+        assert_eq!(floor_f(2.0), 2.0);
+        assert_eq!(ceil_f(2.0), 2.0);
+        for i in 0..=100_000 {
+            let v = 1e4 * (i as f64 / 100_000.0).powi(3) + 1e-3 * (i % 7) as f64;
+            assert_eq!(floor_f(v), v.floor(), "{v}");
+            assert_eq!(ceil_f(v), v.ceil(), "{v}");
+        }
+        for i in 0..=200_000 {
+            let r = i as f64 / 200_000.0;
+            worst[0] = worst[0].max((acos_approx(r) - r.acos()).abs());
+            // v from 2^-1000 to 2^60, log-spaced.
+            let v = (-1000.0 * std::f64::consts::LN_2 * (1.0 - i as f64 / 200_000.0 * 1.06)).exp();
+            worst[2] = worst[2].max((ln_approx(v) - v.ln()).abs() / v.ln().abs().max(1.0));
+        }
+        assert!(worst[0] <= 2.2e-8, "acos {:e}", worst[0]);
+        assert!(worst[2] <= 1e-15, "ln {:e}", worst[2]);
+        assert_eq!(ln_approx(1.0), 0.0);
     }
 }
