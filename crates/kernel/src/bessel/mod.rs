@@ -32,9 +32,18 @@
 //! same run, load ~7). [`k_imag_batch`] shares a batch between
 //! threads by an estimate of these costs
 //! ([`par::fill_weighted_slices`](crate::par::fill_weighted_slices)),
-//! serially when small; within a piece the series points go eight at a time
-//! through the lock-step term loop and phase of `series.rs` (same bits as one
-//! at a time).
+//! serially when small; within a piece the points of each region but the
+//! far one are queued and go eight at a time (same bits as one at a time):
+//! the series through the lock-step term loop and phase of `series.rs`, the
+//! line and band points through one vectorised pass that forms their rules
+//! (`line.rs`; the setup was half of those regions' time), the saddle points
+//! through chains seeded in lock step across points (`saddle.rs`; the chains
+//! were a quarter of the batch's time). Those two lanes took the batch on
+//! one thread from a median 209-235 to 127-131 ns per value (three rounds
+//! alternating with the previous build, load 1.5-1.7). What is left is
+//! mostly the line rule's node loop (about a third, throughput-bound at the
+//! vector width), the series (a sixth) and the saddle's chains and refining
+//! pass (a fifth; perf, same batch).
 //!
 //! `dd.rs` holds the double-double helpers for the large phases/exponents;
 //! `vmath.rs` the branch-free `exp`/`cos`/`sin_cos` of the line rules' and
@@ -229,7 +238,7 @@ struct Queue<T: Copy> {
 
 /// Lanes of [`fill_piece`]'s queues (those of the series and of the line rule).
 const LANES: usize = series::LANES;
-const _: () = assert!(line::LANES == LANES);
+const _: () = assert!(line::LANES == LANES && saddle::LANES == LANES);
 
 impl<T: Copy> Queue<T> {
     fn new(fill: T) -> Self {
@@ -296,6 +305,7 @@ fn fill_piece(nu: &[f64], x: &[f64], scaled: bool, lo: usize, out: &mut [f64]) {
     let mut part = (f64::NAN, series::nu_part(0.0));
     let mut sq = Queue::new(part.1);
     let mut lq = Queue::new(false);
+    let mut dq = Queue::new(());
     for i in 0..len {
         let (n, v) = (nu[lo + i].abs(), x[lo + i]);
         match region(n, v) {
@@ -312,11 +322,22 @@ fn fill_piece(nu: &[f64], x: &[f64], scaled: bool, lo: usize, out: &mut [f64]) {
                     lq.flush(line::ks_line_lanes, &mut put);
                 }
             }
+            Region::Saddle => {
+                if dq.push(i, n, v, ()) {
+                    dq.flush(saddle_lanes, &mut put);
+                }
+            }
             r => put(i, n, scaled_in(r, n, v)),
         }
     }
     sq.flush(series::ks_series_lanes, &mut put);
     lq.flush(line::ks_line_lanes, &mut put);
+    dq.flush(saddle_lanes, &mut put);
+}
+
+/// [`saddle::ks_saddle_lanes`] in the form of a [`Queue`]'s flush.
+fn saddle_lanes(nu: &[f64; LANES], x: &[f64; LANES], _: &[(); LANES]) -> [f64; LANES] {
+    saddle::ks_saddle_lanes(nu, x)
 }
 
 /// `K_{i nu}(x)` for `nu >= 0`, `x > 0`, without validation.

@@ -24,7 +24,7 @@
 //! `na = ceil(6.3 / (3h))` (30-36 nodes in the region).
 //!
 //! The nodes in two passes:
-//! 1. [`seed_path`]: a continuation from `tau = 0`
+//! 1. [`seed_paths`]: a continuation from `tau = 0`
 //!    (`w ~ e^{i pi/4} sqrt(2/X) tau`) to every third node only (the
 //!    anchors, step `3h`): third-order Taylor predictor, one evaluation of `H`
 //!    (`vmath`'s branch-free `exp`, `sin_cos`, inlined: 17 % fewer
@@ -33,7 +33,10 @@
 //!    two nodes between two anchors by septic Hermite interpolation of
 //!    `w, w', w'', w'''` (<= 1.6e-7 relative on 92 615 points of the region).
 //!    The directions `tau > 0`, `tau < 0` are two latency-bound chains
-//!    advanced in lock step.
+//!    advanced in lock step; a batch advances the chains of 8 points in lock
+//!    step too ([`ks_saddle_lanes`], vectorised across points, same bits as
+//!    one at a time), which cut the chains' share of the `bench_bessel.py`
+//!    batch (one thread, perf) from 27 % to 15 % of a total that also fell.
 //! 2. [`refine`]: every node on its own, vectorised across nodes with the
 //!    branch-free `exp` and `sin_cos` of `vmath.rs`: a full-accuracy
 //!    evaluation of `H` and its first three derivatives (`sh w - w` by its
@@ -191,134 +194,191 @@ fn h_derivs_quick(w: C, big_x: f64, nu: f64) -> [C; 4] {
     ]
 }
 
+/// One point's path: the step `h`, the number of anchors per direction `na`,
+/// `X`, `nu`, and the first derivative at the saddle `w1`.
+#[derive(Clone, Copy, Debug)]
+struct Seed {
+    h: f64,
+    na: usize,
+    big_x: f64,
+    nu: f64,
+    w1: C,
+}
+
+/// One point's nodes: `w` (real and imaginary parts) and `tau`.
+struct Nodes<'a> {
+    wr: &'a mut [f64],
+    wi: &'a mut [f64],
+    tau: &'a mut [f64],
+}
+
+/// The predictor and Chebyshev steps of one anchor (see [`seed_paths`]):
+/// from the last anchor's `[w, w', w'', w''']` to `w` at `tau` and
+/// `[H, H', H'', H''']` there, each lane stopping on its own test. A lane
+/// already `done` (past its last anchor) is carried unchanged, so each lane
+/// does exactly the operations it would do alone.
+#[inline(always)]
+fn anchors<const N: usize>(
+    p: &[Seed; N],
+    st: &[[C; 4]; N],
+    step: &[f64; N],
+    tau: &[f64; N],
+    mut done: [bool; N],
+) -> ([C; N], [[C; 4]; N]) {
+    let one = C::new(1.0, 0.0);
+    let zero = C::new(0.0, 0.0);
+    let mut wn = [zero; N];
+    for j in 0..N {
+        let ([w0, d, w2, w3], s) = (st[j], step[j]);
+        wn[j] = w0
+            .add(d.scale(s))
+            .add(w2.scale(0.5 * s * s))
+            .add(w3.scale(s * s * s / 6.0));
+    }
+    let mut v = [[zero; 4]; N];
+    for iter in 1..=12 {
+        for j in 0..N {
+            let mut vj = h_derivs_quick(wn[j], p[j].big_x, p[j].nu);
+            let r = one.div(vj[1]);
+            let q = vj[0].sub(C::new(0.0, tau[j] * tau[j])).mul(r);
+            let delta = q.add(vj[2].mul(q).mul(q).mul(r).scale(0.5));
+            let w = wn[j].sub(delta);
+            // The derivatives at the moved point, to second order.
+            let d2 = delta.mul(delta).scale(0.5);
+            let (h2, h3) = (vj[2], vj[3]);
+            vj[1] = vj[1].sub(h2.mul(delta)).add(h3.mul(d2));
+            vj[2] = h2.sub(h3.mul(delta)).add(h2.mul(d2));
+            vj[3] = h3.sub(h2.mul(delta)).add(h3.mul(d2));
+            let stop = delta.abs1() <= 1e-3 * w.abs1() || iter == 12;
+            if !done[j] {
+                wn[j] = w;
+                if stop {
+                    v[j] = vj;
+                }
+            }
+            done[j] |= stop;
+        }
+        if done.iter().all(|&d| d) {
+            break;
+        }
+    }
+    (wn, v)
+}
+
 /// Continue `w(tau)` from the saddle along both directions `dir = +1, -1` to
 /// the anchors `tau = 3 a h dir`, `a = 1..=na`, and seed all nodes
 /// `tau = k h dir`, `k = 1..=3 na`: every third from the anchors, the two
 /// between by septic Hermite interpolation of `w, w', w'', w'''` from the
 /// anchors around them. Nodes are written round by round (`6 (a - 1)` +
-/// the three of `dir = +1`, then of `-1`) to `wr`, `wi`, `taus`, and the
-/// rest padded with `tau = 0`, to be finished by [`refine`].
+/// the three of `dir = +1`, then of `-1`) to `out`, and the rest padded
+/// with `tau = 0`, to be finished by [`refine`].
 ///
 /// Each anchor: third-order Taylor predictor from the previous one (the
 /// derivatives of `w` follow from `H'(w) w' = 2 i tau`), one evaluation of
 /// `H` and its derivatives, then Chebyshev's cubically convergent step
 /// `delta = q + H'' q^2 / (2 H')`, `q = (H - i tau^2) / H'`, repeated only
 /// while it exceeds `1e-3 |w|`. The derivatives at `w - delta` follow by
-/// Taylor (the fourth derivative of `H` is `H''`). The two directions are
-/// independent chains advanced in lock step: each is latency-bound, and the
-/// CPU overlaps them.
+/// Taylor (the fourth derivative of `H` is `H''`). Each direction is a
+/// latency-bound chain: the two are advanced in lock step, and so are the
+/// `N` points (a batch seeds 8 points at once, which vectorises the chains
+/// across points; each point's nodes have the bits of `N = 1`).
 #[inline(always)]
-#[allow(clippy::too_many_arguments)]
-fn seed_path(
-    h: f64,
-    na: usize,
-    big_x: f64,
-    nu: f64,
-    w1: C,
-    wr: &mut [f64],
-    wi: &mut [f64],
-    taus: &mut [f64],
-) {
+fn seed_paths<const N: usize>(p: &[Seed; N], out: &mut [Nodes<'_>; N]) {
     let i2 = C::new(0.0, 2.0);
     let zero = C::new(0.0, 0.0);
     let one = C::new(1.0, 0.0);
-    let step0 = 3.0 * h;
-    // w'' and w''' at the saddle (H' = 0), from the series of H(w) = i tau^2:
-    // w = c1 tau + c2 tau^2 + c3 tau^3, c1^2 = 2i/X, c2 = i nu / (3 X^2),
-    // c3 = -i c1 (1 / (12 X) - 5 nu^2 / (36 X^3)).
-    let w2_0 = C::new(0.0, 2.0 * nu / (3.0 * big_x * big_x));
-    let w3_0 = C::new(
-        0.0,
-        -6.0 * (1.0 / (12.0 * big_x) - 5.0 * nu * nu / (36.0 * big_x.powi(3))),
-    )
-    .mul(w1);
-    // Per direction: w, w', w'', w''' at the last anchor.
-    let mut st = [[zero, w1, w2_0, w3_0]; 2];
-    for a in 1..=na {
+    // Per direction and lane: w, w', w'', w''' at the last anchor.
+    let mut st = [[[zero; 4]; N]; 2];
+    for j in 0..N {
+        let (big_x, nu) = (p[j].big_x, p[j].nu);
+        // w'' and w''' at the saddle (H' = 0), from the series of H(w) = i tau^2:
+        // w = c1 tau + c2 tau^2 + c3 tau^3, c1^2 = 2i/X, c2 = i nu / (3 X^2),
+        // c3 = -i c1 (1 / (12 X) - 5 nu^2 / (36 X^3)).
+        let w2_0 = C::new(0.0, 2.0 * nu / (3.0 * big_x * big_x));
+        let w3_0 = C::new(
+            0.0,
+            -6.0 * (1.0 / (12.0 * big_x) - 5.0 * nu * nu / (36.0 * big_x.powi(3))),
+        )
+        .mul(p[j].w1);
+        st[0][j] = [zero, p[j].w1, w2_0, w3_0];
+        st[1][j] = st[0][j];
+    }
+    let na_max = p.iter().map(|q| q.na).max().unwrap_or(0);
+    for a in 1..=na_max {
         for (l, dir) in [1.0, -1.0].into_iter().enumerate() {
-            let step = dir * step0;
-            let tau = dir * (3 * a) as f64 * h;
-            let [w0, d, w2, w3] = st[l];
-            let mut wn = w0
-                .add(d.scale(step))
-                .add(w2.scale(0.5 * step * step))
-                .add(w3.scale(step * step * step / 6.0));
-            let target = C::new(0.0, tau * tau);
-            let mut iter = 0;
-            let v = loop {
-                let mut v = h_derivs_quick(wn, big_x, nu);
-                let r = one.div(v[1]);
-                let q = v[0].sub(target).mul(r);
-                let delta = q.add(v[2].mul(q).mul(q).mul(r).scale(0.5));
-                wn = wn.sub(delta);
-                iter += 1;
-                if delta.abs1() <= 1e-3 * wn.abs1() || iter == 12 {
-                    // The derivatives at the moved point, to second order.
-                    let d2 = delta.mul(delta).scale(0.5);
-                    let (h2, h3) = (v[2], v[3]);
-                    v[1] = v[1].sub(h2.mul(delta)).add(h3.mul(d2));
-                    v[2] = h2.sub(h3.mul(delta)).add(h2.mul(d2));
-                    v[3] = h3.sub(h2.mul(delta)).add(h3.mul(d2));
-                    break v;
+            let step: [f64; N] = std::array::from_fn(|j| dir * 3.0 * p[j].h);
+            let tau: [f64; N] = std::array::from_fn(|j| dir * (3 * a) as f64 * p[j].h);
+            let done: [bool; N] = std::array::from_fn(|j| a > p[j].na);
+            let (wn, v) = anchors(p, &st[l], &step, &tau, done);
+            for j in 0..N {
+                if done[j] {
+                    continue;
                 }
-            };
-            // w' = 2 i tau / H', and from its derivatives
-            // w'' = (2 i - H'' w'^2) / H', w''' = -(H''' w'^3 + 3 H'' w' w'') / H'.
-            let r = one.div(v[1]);
-            let dn = C::new(0.0, 2.0 * tau).mul(r);
-            let w2n = i2.sub(v[2].mul(dn).mul(dn)).mul(r);
-            let w3n = v[3]
-                .mul(dn)
-                .mul(dn)
-                .mul(dn)
-                .add(v[2].mul(dn).mul(w2n).scale(3.0))
-                .mul(r)
-                .scale(-1.0);
-            // The two nodes between this anchor and the previous one: septic
-            // Hermite on the interval (half-length s = 3h/2, derivatives in
-            // tau scaled by s^j) at a third of the way from each end.
-            let s = 1.5 * h;
-            let (lo, hi) = if dir > 0.0 {
-                ([w0, d, w2, w3], [wn, dn, w2n, w3n])
-            } else {
-                ([wn, dn, w2n, w3n], [w0, d, w2, w3])
-            };
-            let herm = |a: [C; 4], b: [C; 4]| {
-                // f(-1/3) from the ends a = f(-1), b = f(1).
-                a[0].scale(1808.0 / 2187.0)
-                    .add(b[0].scale(379.0 / 2187.0))
-                    .add(a[1].scale(992.0 / 2187.0 * s))
-                    .sub(b[1].scale(292.0 / 2187.0 * s))
-                    .add(a[2].scale(224.0 / 2187.0 * s * s))
-                    .add(b[2].scale(88.0 / 2187.0 * s * s))
-                    .add(a[3].scale(64.0 / 6561.0 * s * s * s))
-                    .sub(b[3].scale(32.0 / 6561.0 * s * s * s))
-            };
-            let flip = |v: [C; 4]| [v[0], v[1].scale(-1.0), v[2], v[3].scale(-1.0)];
-            let left = herm(lo, hi);
-            let right = herm(flip(hi), flip(lo));
-            let (near, far) = if dir > 0.0 {
-                (left, right)
-            } else {
-                (right, left)
-            };
-            let base = 6 * (a - 1) + 3 * l;
-            for (i, wk) in [near, far, wn].into_iter().enumerate() {
-                (wr[base + i], wi[base + i]) = (wk.re, wk.im);
-                taus[base + i] = dir * (3 * a - 2 + i) as f64 * h;
+                let h = p[j].h;
+                let [w0, d, w2, w3] = st[l][j];
+                // w' = 2 i tau / H', and from its derivatives
+                // w'' = (2 i - H'' w'^2) / H', w''' = -(H''' w'^3 + 3 H'' w' w'') / H'.
+                let v = v[j];
+                let r = one.div(v[1]);
+                let dn = C::new(0.0, 2.0 * tau[j]).mul(r);
+                let w2n = i2.sub(v[2].mul(dn).mul(dn)).mul(r);
+                let w3n = v[3]
+                    .mul(dn)
+                    .mul(dn)
+                    .mul(dn)
+                    .add(v[2].mul(dn).mul(w2n).scale(3.0))
+                    .mul(r)
+                    .scale(-1.0);
+                let wn = wn[j];
+                // The two nodes between this anchor and the previous one: septic
+                // Hermite on the interval (half-length s = 3h/2, derivatives in
+                // tau scaled by s^j) at a third of the way from each end.
+                let s = 1.5 * h;
+                let (lo, hi) = if dir > 0.0 {
+                    ([w0, d, w2, w3], [wn, dn, w2n, w3n])
+                } else {
+                    ([wn, dn, w2n, w3n], [w0, d, w2, w3])
+                };
+                let herm = |a: [C; 4], b: [C; 4]| {
+                    // f(-1/3) from the ends a = f(-1), b = f(1).
+                    a[0].scale(1808.0 / 2187.0)
+                        .add(b[0].scale(379.0 / 2187.0))
+                        .add(a[1].scale(992.0 / 2187.0 * s))
+                        .sub(b[1].scale(292.0 / 2187.0 * s))
+                        .add(a[2].scale(224.0 / 2187.0 * s * s))
+                        .add(b[2].scale(88.0 / 2187.0 * s * s))
+                        .add(a[3].scale(64.0 / 6561.0 * s * s * s))
+                        .sub(b[3].scale(32.0 / 6561.0 * s * s * s))
+                };
+                let flip = |v: [C; 4]| [v[0], v[1].scale(-1.0), v[2], v[3].scale(-1.0)];
+                let left = herm(lo, hi);
+                let right = herm(flip(hi), flip(lo));
+                let (near, far) = if dir > 0.0 {
+                    (left, right)
+                } else {
+                    (right, left)
+                };
+                let base = 6 * (a - 1) + 3 * l;
+                let o = &mut out[j];
+                for (i, wk) in [near, far, wn].into_iter().enumerate() {
+                    (o.wr[base + i], o.wi[base + i]) = (wk.re, wk.im);
+                    o.tau[base + i] = dir * (3 * a - 2 + i) as f64 * h;
+                }
+                st[l][j] = [wn, dn, w2n, w3n];
             }
-            st[l] = [wn, dn, w2n, w3n];
         }
     }
     // Padding up to a multiple of LANES: nodes at tau = 0 add nothing.
-    for k in 6 * na..wr.len() {
-        (wr[k], wi[k], taus[k]) = (1.0, 0.0, 0.0);
+    for (q, o) in p.iter().zip(out.iter_mut()) {
+        for k in 6 * q.na..o.wr.len() {
+            (o.wr[k], o.wi[k], o.tau[k]) = (1.0, 0.0, 0.0);
+        }
     }
 }
 
 /// Lanes of [`refine`]'s loop: fixed, so the order of the sum (and its bits)
 /// does not depend on the machine's vector width.
-const LANES: usize = 8;
+pub(crate) const LANES: usize = 8;
 
 /// Chebyshev steps accepted by [`refine`]: `|delta| <= STEP_TOL |w|` leaves
 /// ~`STEP_TOL^3` relative (about 1e-17).
@@ -478,50 +538,120 @@ fn refine_newton(wr: &[f64], wi: &[f64], tau: &[f64], big_x: f64, nu: f64) -> C 
     acc
 }
 
-vmath::simd_fn! {
-    /// `Int_R e^{-tau^2} w'(tau) dtau` by the trapezoid rule of step `h` on
-    /// `|tau| <= 3 na h`, with `flat` scratch for `3 m` values (`m >= 6 na`, a
-    /// multiple of [`LANES`]). Dispatched like [`refine`], so that the
-    /// chain's `vmath` functions are compiled with FMA where the CPU has it.
-    fn path_integral(h: f64, na: usize, big_x: f64, nu: f64, w1: C, flat: &mut [f64]) -> C {
-        let m = flat.len() / 3;
-        let (wr, rest) = flat.split_at_mut(m);
+/// `Int_R e^{-tau^2} w'(tau) dtau` by the trapezoid rule of step `h` on
+/// `|tau| <= 3 na h` for each of `N` points, with `flat[j]` scratch for
+/// `3 m` values (`m >= 6 na`, a multiple of [`LANES`]): the paths seeded in
+/// lock step ([`seed_paths`]), then each point's nodes refined on their own.
+#[inline(always)]
+fn path_integrals<const N: usize>(p: &[Seed; N], flat: [&mut [f64]; N]) -> [C; N] {
+    let mut nodes = flat.map(|f| {
+        let m = f.len() / 3;
+        let (wr, rest) = f.split_at_mut(m);
         let (wi, tau) = rest.split_at_mut(m);
-        seed_path(h, na, big_x, nu, w1, wr, wi, tau);
-        for _ in 0..3 {
-            let (sr, si, worst) = refine(wr, wi, tau, big_x, nu);
-            if worst <= STEP_TOL {
-                return w1.add(C::new(sr, si)).scale(h);
-            }
+        Nodes { wr, wi, tau }
+    });
+    seed_paths(p, &mut nodes);
+    let mut out = [C::new(0.0, 0.0); N];
+    for ((o, q), n) in out.iter_mut().zip(p).zip(nodes.iter_mut()) {
+        *o = q.w1.add(refined(n, q)).scale(q.h);
+    }
+    out
+}
+
+/// `sum e^{-tau^2} w'(tau)` over one point's seeded nodes: [`refine`] until
+/// every step is within [`STEP_TOL`] (up to 3 passes), else Newton.
+#[inline(always)]
+fn refined(n: &mut Nodes<'_>, q: &Seed) -> C {
+    for _ in 0..3 {
+        let (sr, si, worst) = refine(n.wr, n.wi, n.tau, q.big_x, q.nu);
+        if worst <= STEP_TOL {
+            return C::new(sr, si);
         }
-        w1.add(refine_newton(wr, wi, tau, big_x, nu)).scale(h)
+    }
+    refine_newton(n.wr, n.wi, n.tau, q.big_x, q.nu)
+}
+
+vmath::simd_fn! {
+    /// [`path_integrals`] for one point. Dispatched like [`refine`], so that
+    /// the chain's `vmath` functions are compiled with FMA where the CPU has it.
+    fn path_integral(p: &Seed, flat: &mut [f64]) -> C {
+        path_integrals::<1>(&[*p], [flat])[0]
     }
 }
 
-/// `e^{pi nu/2} K_{i nu}(x)` by the saddle-point integral (see module docs).
-pub(crate) fn ks_saddle(nu: f64, x: f64) -> f64 {
+vmath::simd_fn! {
+    /// [`path_integrals`] for [`LANES`] points in the region (`m <= NODES_REGION`).
+    fn path_integral_lanes(p: &[Seed; LANES], flat: &mut [[f64; 3 * NODES_REGION]; LANES]) -> [C; LANES] {
+        let mut it = flat.iter_mut();
+        let flat = p.map(|q| &mut it.next().expect("one buffer per lane")[..3 * nodes_of(q.na)]);
+        path_integrals(p, flat)
+    }
+}
+
+/// Nodes of both directions for `na` anchors each, padded to [`LANES`].
+#[inline]
+fn nodes_of(na: usize) -> usize {
+    (6 * na).div_ceil(LANES) * LANES
+}
+
+/// The [`Seed`] of `(nu, x)` and the phase `Phi` (see module docs).
+#[inline]
+fn seed(nu: f64, x: f64) -> (Seed, Dd) {
     let (phi, big_x) = phase(nu, x);
     let h = (0.16 * phi.hi.sqrt()).min(0.5);
     // Anchors every third node, the last at |tau| >= 6.3.
     let na = vmath::ceil_usize(6.3 / (3.0 * h));
     let s = (2.0 / big_x).sqrt() * std::f64::consts::FRAC_1_SQRT_2;
     let w1 = C::new(s, s); // e^{i pi/4} sqrt(2/X)
-    let m = (6 * na).div_ceil(LANES) * LANES;
+    (
+        Seed {
+            h,
+            na,
+            big_x,
+            nu,
+            w1,
+        },
+        phi,
+    )
+}
+
+/// `Re(e^{-i Phi} J)`, the value from the path integral `J`.
+#[inline]
+fn finish(phi: Dd, j: C) -> f64 {
+    let (c, sn) = phi.cos_sin();
+    c * j.re + sn * j.im
+}
+
+/// `e^{pi nu/2} K_{i nu}(x)` by the saddle-point integral (see module docs).
+pub(crate) fn ks_saddle(nu: f64, x: f64) -> f64 {
+    let (p, phi) = seed(nu, x);
+    let m = nodes_of(p.na);
     let j = if m <= NODES_REGION {
-        // The region's sizes: a smaller buffer to zero (seed_path writes
+        // The region's sizes: a smaller buffer to zero (seed_paths writes
         // every entry; zeroing the large one was ~1 % of the time).
         let mut flat = [0.0; 3 * NODES_REGION];
-        path_integral(h, na, big_x, nu, w1, &mut flat[..3 * m])
-    } else if 3 * na <= NODES_STACK {
+        path_integral(&p, &mut flat[..3 * m])
+    } else if 3 * p.na <= NODES_STACK {
         let mut flat = [0.0; 3 * 2 * NODES_STACK];
-        path_integral(h, na, big_x, nu, w1, &mut flat[..3 * m])
+        path_integral(&p, &mut flat[..3 * m])
     } else {
         let mut flat = vec![0.0; 3 * m];
-        path_integral(h, na, big_x, nu, w1, &mut flat)
+        path_integral(&p, &mut flat)
     };
-    let (c, sn) = phi.cos_sin();
-    // Re(e^{-i Phi} J)
-    c * j.re + sn * j.im
+    finish(phi, j)
+}
+
+/// [`ks_saddle`] at [`LANES`] points, their paths seeded in lock step (same
+/// bits as one at a time); if one has more nodes than the region's, all go
+/// one at a time.
+pub(crate) fn ks_saddle_lanes(nu: &[f64; LANES], x: &[f64; LANES]) -> [f64; LANES] {
+    let seeds: [(Seed, Dd); LANES] = std::array::from_fn(|j| seed(nu[j], x[j]));
+    if seeds.iter().any(|(p, _)| nodes_of(p.na) > NODES_REGION) {
+        return std::array::from_fn(|j| ks_saddle(nu[j], x[j]));
+    }
+    let mut flat = [[0.0; 3 * NODES_REGION]; LANES];
+    let j = path_integral_lanes(&seeds.map(|s| s.0), &mut flat);
+    std::array::from_fn(|k| finish(seeds[k].1, j[k]))
 }
 
 #[cfg(test)]
@@ -540,7 +670,21 @@ mod tests {
             let s = (2.0 / big_x).sqrt() * std::f64::consts::FRAC_1_SQRT_2;
             let m = (6 * na).div_ceil(LANES) * LANES;
             let (mut wr, mut wi, mut tau) = (vec![0.0; m], vec![0.0; m], vec![0.0; m]);
-            seed_path(h, na, big_x, nu, C::new(s, s), &mut wr, &mut wi, &mut tau);
+            let p = Seed {
+                h,
+                na,
+                big_x,
+                nu,
+                w1: C::new(s, s),
+            };
+            seed_paths(
+                &[p],
+                &mut [Nodes {
+                    wr: &mut wr,
+                    wi: &mut wi,
+                    tau: &mut tau,
+                }],
+            );
             let (mut wr2, mut wi2) = (wr.clone(), wi.clone());
             let got = refine(&mut wr, &mut wi, &tau, big_x, nu);
             let base = refine_body(&mut wr2, &mut wi2, &tau, big_x, nu);
@@ -557,6 +701,50 @@ mod tests {
         }
     }
 
+    /// `x` with `Phi(nu, x) = target`, by bisection (Phi falls as x grows).
+    fn x_at_phase(nu: f64, target: f64) -> f64 {
+        let (mut lo, mut hi) = (1e-3 * nu, nu * (1.0 - 1e-12));
+        for _ in 0..200 {
+            let mid = 0.5 * (lo + hi);
+            if phase(nu, mid).0.hi > target {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        0.5 * (lo + hi)
+    }
+
+    /// Paths seeded eight at a time (lanes with 5 and 6 anchors, which stop
+    /// at different rounds) give each point the bits of a single call; with
+    /// one point of more nodes than the region's, every lane goes alone.
+    #[test]
+    fn lanes_match_single_calls() {
+        let mut nu = [20.0, 60.0, 60.0, 57.0, 300.0, 1400.0, 800.0, 45.0];
+        let mut x = [9.0, 0.0, 35.0, 43.0, 200.0, 300.0, 700.0, 0.0];
+        (x[1], x[7]) = (x_at_phase(60.0, 5.5), x_at_phase(45.0, 12.0));
+        let na: Vec<usize> = (0..LANES).map(|j| seed(nu[j], x[j]).0.na).collect();
+        assert!(na.contains(&5) && na.contains(&6), "{na:?}");
+        for round in 0..2 {
+            if round == 1 {
+                // Phi = 0.5: more nodes than NODES_REGION.
+                (nu[3], x[3]) = (60.0, x_at_phase(60.0, 0.5));
+                assert!(nodes_of(seed(nu[3], x[3]).0.na) > NODES_REGION);
+            }
+            let lanes = ks_saddle_lanes(&nu, &x);
+            for j in 0..LANES {
+                let one = ks_saddle(nu[j], x[j]);
+                assert_eq!(
+                    lanes[j].to_bits(),
+                    one.to_bits(),
+                    "nu = {}, x = {}",
+                    nu[j],
+                    x[j]
+                );
+            }
+        }
+    }
+
     /// Below the region (`Phi` down to 0.3, where more than `NODES_STACK`
     /// nodes go to the heap) the rule still agrees with the independent
     /// turning-band rule of `line.rs`: measured <= 1.1e-15 of the envelope.
@@ -564,17 +752,7 @@ mod tests {
     fn agrees_with_band_rule_below_the_threshold() {
         for &nu in &[20.0, 60.0, 600.0] {
             for &target in &[0.3, 0.7, 1.0, 2.0, 3.0, 4.0, 5.0] {
-                // x with Phi(nu, x) = target, by bisection (Phi falls as x grows).
-                let (mut lo, mut hi) = (1e-3 * nu, nu * (1.0 - 1e-12));
-                for _ in 0..200 {
-                    let mid = 0.5 * (lo + hi);
-                    if phase(nu, mid).0.hi > target {
-                        lo = mid;
-                    } else {
-                        hi = mid;
-                    }
-                }
-                let x = 0.5 * (lo + hi);
+                let x = x_at_phase(nu, target);
                 let band = super::super::line::ks_line(nu, x, true);
                 let env = (2.0 * std::f64::consts::PI).sqrt()
                     * (nu * nu - x * x + nu.powf(4.0 / 3.0)).powf(-0.25);
