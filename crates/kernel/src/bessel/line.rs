@@ -219,14 +219,16 @@ pub(crate) fn ks_line(nu: f64, x: f64, band: bool) -> f64 {
     ks_rule(&rule_one(nu, x, band))
 }
 
-/// [`ks_line`] at [`LANES`] points, their rules formed together (same bits).
+/// [`ks_line`] at the first `len` of [`LANES`] points (the others are
+/// padding, returned as 0), their rules formed together (same bits).
 pub(crate) fn ks_line_lanes(
     nu: &[f64; LANES],
     x: &[f64; LANES],
     band: &[bool; LANES],
+    len: usize,
 ) -> [f64; LANES] {
     let rules = rule_lanes(nu, x, band);
-    std::array::from_fn(|j| ks_rule(&rules[j]))
+    std::array::from_fn(|j| if j < len { ks_rule(&rules[j]) } else { 0.0 })
 }
 
 vmath::simd_fn! {
@@ -389,11 +391,14 @@ mod tests {
                 (nu[j], x[j], band[j]) = (n, v, b);
             }
             let lanes = rule_lanes(&nu, &x, &band);
+            // The last chunk is part-full: its other lanes are padding.
+            let ks = ks_line_lanes(&nu, &x, &band, chunk.len());
             for j in 0..LANES {
                 let one = rule_one(nu[j], x[j], band[j]);
                 assert_eq!(format!("{:?}", lanes[j]), format!("{one:?}"));
-                let ks = ks_line_lanes(&nu, &x, &band)[j];
-                assert_eq!(ks.to_bits(), ks_line(nu[j], x[j], band[j]).to_bits());
+                if j < chunk.len() {
+                    assert_eq!(ks[j].to_bits(), ks_line(nu[j], x[j], band[j]).to_bits());
+                }
             }
         }
     }

@@ -260,11 +260,12 @@ impl<T: Copy> Queue<T> {
     }
 
     /// Evaluate the queued points by `f` and hand each `(index, nu, value)`
-    /// to `put`; a part-full queue is padded with copies of its first point
-    /// (whose values are dropped).
+    /// to `put`; a part-full queue is padded with copies of its first point,
+    /// which `f` is told (it gets the number of real lanes) so that it can
+    /// skip their per-point work (their values are dropped).
     fn flush(
         &mut self,
-        f: impl Fn(&[f64; LANES], &[f64; LANES], &[T; LANES]) -> [f64; LANES],
+        f: impl Fn(&[f64; LANES], &[f64; LANES], &[T; LANES], usize) -> [f64; LANES],
         mut put: impl FnMut(usize, f64, f64),
     ) {
         if self.len == 0 {
@@ -273,7 +274,7 @@ impl<T: Copy> Queue<T> {
         for j in self.len..LANES {
             (self.nu[j], self.x[j], self.extra[j]) = (self.nu[0], self.x[0], self.extra[0]);
         }
-        let ks = f(&self.nu, &self.x, &self.extra);
+        let ks = f(&self.nu, &self.x, &self.extra, self.len);
         for ((&i, &n), v) in self.i.iter().zip(&self.nu).zip(ks).take(self.len) {
             put(i, n, v);
         }
@@ -314,7 +315,7 @@ fn fill_piece(nu: &[f64], x: &[f64], scaled: bool, lo: usize, out: &mut [f64]) {
                     part = (n, series::nu_part(n));
                 }
                 if sq.push(i, n, v, part.1) {
-                    sq.flush(series::ks_series_lanes, &mut put);
+                    sq.flush(series_lanes, &mut put);
                 }
             }
             r @ (Region::Line | Region::Band) => {
@@ -330,14 +331,25 @@ fn fill_piece(nu: &[f64], x: &[f64], scaled: bool, lo: usize, out: &mut [f64]) {
             r => put(i, n, scaled_in(r, n, v)),
         }
     }
-    sq.flush(series::ks_series_lanes, &mut put);
+    sq.flush(series_lanes, &mut put);
     lq.flush(line::ks_line_lanes, &mut put);
     dq.flush(saddle_lanes, &mut put);
 }
 
+/// [`series::ks_series_lanes`] in the form of a [`Queue`]'s flush (its
+/// lanes cost the same full or not).
+fn series_lanes(
+    nu: &[f64; LANES],
+    x: &[f64; LANES],
+    p: &[series::NuPart; LANES],
+    _: usize,
+) -> [f64; LANES] {
+    series::ks_series_lanes(nu, x, p)
+}
+
 /// [`saddle::ks_saddle_lanes`] in the form of a [`Queue`]'s flush.
-fn saddle_lanes(nu: &[f64; LANES], x: &[f64; LANES], _: &[(); LANES]) -> [f64; LANES] {
-    saddle::ks_saddle_lanes(nu, x)
+fn saddle_lanes(nu: &[f64; LANES], x: &[f64; LANES], _: &[(); LANES], len: usize) -> [f64; LANES] {
+    saddle::ks_saddle_lanes(nu, x, len)
 }
 
 /// `K_{i nu}(x)` for `nu >= 0`, `x > 0`, without validation.

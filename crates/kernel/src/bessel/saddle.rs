@@ -541,9 +541,10 @@ fn refine_newton(wr: &[f64], wi: &[f64], tau: &[f64], big_x: f64, nu: f64) -> C 
 /// `Int_R e^{-tau^2} w'(tau) dtau` by the trapezoid rule of step `h` on
 /// `|tau| <= 3 na h` for each of `N` points, with `flat[j]` scratch for
 /// `3 m` values (`m >= 6 na`, a multiple of [`LANES`]): the paths seeded in
-/// lock step ([`seed_paths`]), then each point's nodes refined on their own.
+/// lock step ([`seed_paths`]), then the nodes of each of the first `len`
+/// points (the others are padding, left 0) refined on their own.
 #[inline(always)]
-fn path_integrals<const N: usize>(p: &[Seed; N], flat: [&mut [f64]; N]) -> [C; N] {
+fn path_integrals<const N: usize>(p: &[Seed; N], flat: [&mut [f64]; N], len: usize) -> [C; N] {
     let mut nodes = flat.map(|f| {
         let m = f.len() / 3;
         let (wr, rest) = f.split_at_mut(m);
@@ -552,7 +553,7 @@ fn path_integrals<const N: usize>(p: &[Seed; N], flat: [&mut [f64]; N]) -> [C; N
     });
     seed_paths(p, &mut nodes);
     let mut out = [C::new(0.0, 0.0); N];
-    for ((o, q), n) in out.iter_mut().zip(p).zip(nodes.iter_mut()) {
+    for ((o, q), n) in out.iter_mut().zip(p).zip(nodes.iter_mut()).take(len) {
         *o = q.w1.add(refined(n, q)).scale(q.h);
     }
     out
@@ -575,16 +576,20 @@ vmath::simd_fn! {
     /// [`path_integrals`] for one point. Dispatched like [`refine`], so that
     /// the chain's `vmath` functions are compiled with FMA where the CPU has it.
     fn path_integral(p: &Seed, flat: &mut [f64]) -> C {
-        path_integrals::<1>(&[*p], [flat])[0]
+        path_integrals::<1>(&[*p], [flat], 1)[0]
     }
 }
 
 vmath::simd_fn! {
     /// [`path_integrals`] for [`LANES`] points in the region (`m <= NODES_REGION`).
-    fn path_integral_lanes(p: &[Seed; LANES], flat: &mut [[f64; 3 * NODES_REGION]; LANES]) -> [C; LANES] {
+    fn path_integral_lanes(
+        p: &[Seed; LANES],
+        flat: &mut [[f64; 3 * NODES_REGION]; LANES],
+        len: usize,
+    ) -> [C; LANES] {
         let mut it = flat.iter_mut();
         let flat = p.map(|q| &mut it.next().expect("one buffer per lane")[..3 * nodes_of(q.na)]);
-        path_integrals(p, flat)
+        path_integrals(p, flat, len)
     }
 }
 
@@ -641,17 +646,28 @@ pub(crate) fn ks_saddle(nu: f64, x: f64) -> f64 {
     finish(phi, j)
 }
 
-/// [`ks_saddle`] at [`LANES`] points, their paths seeded in lock step (same
-/// bits as one at a time); if one has more nodes than the region's, all go
-/// one at a time.
-pub(crate) fn ks_saddle_lanes(nu: &[f64; LANES], x: &[f64; LANES]) -> [f64; LANES] {
+/// [`ks_saddle`] at the first `len` of [`LANES`] points (the others are
+/// padding, returned as 0), their paths seeded in lock step (same bits as
+/// one at a time); if one has more nodes than the region's, or only one
+/// point is real, they go one at a time.
+pub(crate) fn ks_saddle_lanes(nu: &[f64; LANES], x: &[f64; LANES], len: usize) -> [f64; LANES] {
+    let single = |j: usize| if j < len { ks_saddle(nu[j], x[j]) } else { 0.0 };
+    if len <= 1 {
+        return std::array::from_fn(single);
+    }
     let seeds: [(Seed, Dd); LANES] = std::array::from_fn(|j| seed(nu[j], x[j]));
     if seeds.iter().any(|(p, _)| nodes_of(p.na) > NODES_REGION) {
-        return std::array::from_fn(|j| ks_saddle(nu[j], x[j]));
+        return std::array::from_fn(single);
     }
     let mut flat = [[0.0; 3 * NODES_REGION]; LANES];
-    let j = path_integral_lanes(&seeds.map(|s| s.0), &mut flat);
-    std::array::from_fn(|k| finish(seeds[k].1, j[k]))
+    let j = path_integral_lanes(&seeds.map(|s| s.0), &mut flat, len);
+    std::array::from_fn(|k| {
+        if k < len {
+            finish(seeds[k].1, j[k])
+        } else {
+            0.0
+        }
+    })
 }
 
 #[cfg(test)]
@@ -717,7 +733,8 @@ mod tests {
 
     /// Paths seeded eight at a time (lanes with 5 and 6 anchors, which stop
     /// at different rounds) give each point the bits of a single call; with
-    /// one point of more nodes than the region's, every lane goes alone.
+    /// one point of more nodes than the region's, every lane goes alone; a
+    /// part-full batch gives its real lanes the same bits.
     #[test]
     fn lanes_match_single_calls() {
         let mut nu = [20.0, 60.0, 60.0, 57.0, 300.0, 1400.0, 800.0, 45.0];
@@ -731,16 +748,13 @@ mod tests {
                 (nu[3], x[3]) = (60.0, x_at_phase(60.0, 0.5));
                 assert!(nodes_of(seed(nu[3], x[3]).0.na) > NODES_REGION);
             }
-            let lanes = ks_saddle_lanes(&nu, &x);
-            for j in 0..LANES {
-                let one = ks_saddle(nu[j], x[j]);
-                assert_eq!(
-                    lanes[j].to_bits(),
-                    one.to_bits(),
-                    "nu = {}, x = {}",
-                    nu[j],
-                    x[j]
-                );
+            for len in [1, 3, LANES] {
+                // Only the first len lanes are real (the queue's padding).
+                let lanes = ks_saddle_lanes(&nu, &x, len);
+                for j in 0..len {
+                    let one = ks_saddle(nu[j], x[j]).to_bits();
+                    assert_eq!(lanes[j].to_bits(), one, "nu = {}, x = {}", nu[j], x[j]);
+                }
             }
         }
     }
