@@ -54,7 +54,7 @@
 //! left two partly empty blocks: on the 77 488 line points of the
 //! `bench_bessel.py` batch 25.9 node evaluations for 18.2 nodes).
 //!
-//! Error: ~1e-16 times the cancellation factor above; measured <= 6.7e-16
+//! Error: ~1e-16 times the cancellation factor above; measured <= 7.0e-16
 //! for `x >= nu` and <= 5.3e-15 in the band `x < nu` (`nu, x <= 1500`,
 //! dense check).
 //! Sources: DLMF 10.32.9 and 10.45; Trefethen & Weideman, SIAM Rev. 56

@@ -29,8 +29,15 @@
 //! The argument itself already carries `|y| * 1.1e-16` from its formation,
 //! so the reduction is not the limiting error.
 //!
+//! For the line rule's setup, vectorised across points (`line::rule_lanes`),
+//! plain operations only: `acos_approx` (`0 <= r <= 1`, Abramowitz & Stegun
+//! 4.4.46, 2.2e-8 absolute: a contour choice), `ln_approx` (`v` normal,
+//! `2 atanh` series on `[sqrt(1/2), sqrt 2)`, ~1e-15: node counts, rounded up
+//! by the caller), `floor_f`, `ceil_f` (`0 <= v < 2^51`, exact, by the
+//! `1.5 * 2^52` trick). Each is checked against libm in the tests below.
+//!
 //! Sources: Cody & Waite, Software Manual for the Elementary Functions
-//! (1980); fdlibm `e_exp.c`, `k_rem_pio2.c` (constants); Muller, Elementary
+//! (1980); Abramowitz & Stegun, Handbook (1964) 4.4.46; fdlibm `e_exp.c`, `k_rem_pio2.c` (constants); Muller, Elementary
 //! Functions (2016) ch. 11; the coefficients are fitted by `mpmath.chebyfit`
 //! in `scripts/fit_vmath.py`
 //! (Chebyshev interpolation, 40 digits) and checked against mpmath on a dense
