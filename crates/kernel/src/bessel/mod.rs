@@ -42,7 +42,7 @@
 //! one thread from a median 209-235 to 127-131 ns per value (three rounds
 //! alternating with the previous build, load 1.5-1.7). What is left is
 //! mostly the line rule's node loop (about a third, throughput-bound at the
-//! vector width), the series (a sixth) and the saddle's chains and refining
+//! vector width), the series (a tenth) and the saddle's chains and refining
 //! pass (a fifth; perf, same batch).
 //!
 //! `dd.rs` holds the double-double helpers for the large phases/exponents;
@@ -236,7 +236,7 @@ struct Queue<T: Copy> {
     len: usize,
 }
 
-/// Lanes of [`fill_piece`]'s queues (those of the series and of the line rule).
+/// Lanes of [`fill_piece`]'s queues (those of the series, line and saddle rules).
 const LANES: usize = series::LANES;
 const _: () = assert!(line::LANES == LANES && saddle::LANES == LANES);
 
@@ -285,8 +285,9 @@ impl<T: Copy> Queue<T> {
 /// Values `lo..lo + out.len()` of [`k_imag_batch`] (inputs already checked):
 /// the series points are queued and evaluated [`LANES`] at a time by
 /// [`series::ks_series_lanes`], the line and band points by
-/// [`line::ks_line_lanes`] (same bits as one at a time), the others one by
-/// one; `e^{-pi nu/2}` and the series' factors of `nu` alone
+/// [`line::ks_line_lanes`], the saddle points by
+/// [`saddle::ks_saddle_lanes`] (same bits as one at a time), the far ones
+/// one by one; `e^{-pi nu/2}` and the series' factors of `nu` alone
 /// ([`series::nu_part`]) are formed once per run of equal `nu`.
 fn fill_piece(nu: &[f64], x: &[f64], scaled: bool, lo: usize, out: &mut [f64]) {
     let len = out.len();
